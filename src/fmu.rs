@@ -949,4 +949,7 @@ impl FmuModel for EfhcModel {
     }
 }
 
+// The C symbols of the EFHC FMU. Behind a default feature so that another FMU crate of this workspace
+// (which links this library for its generic FMI layer) does not export a second set of `fmi2*` symbols.
+#[cfg(feature = "efhc-exports")]
 crate::export_fmi2!(EfhcModel);
