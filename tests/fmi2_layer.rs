@@ -922,6 +922,70 @@ mod c_abi {
         }
     }
 
+    /// Regression (issue 7): foreign, garbage and freed `fmi2FMUstate` pointers are refused
+    /// with a message instead of being dereferenced; NULL pointers to `fmi2FreeFMUstate` are
+    /// ignored; states the master forgot are freed with their instance.
+    #[test]
+    fn foreign_and_freed_fmu_state_pointers_are_refused() {
+        let log = LogCollector::new(false);
+        let cb = collector_callbacks(&log);
+        let name = CString::new("states").unwrap();
+        let g = guid();
+        let not_live = |log: &LogCollector| log.take().iter().any(|r| r.message.contains("is not a live FMU state"));
+        // SAFETY (whole test): every pointer passed is NULL, valid, or an `fmi2FMUstate`
+        // value under test (never dereferenced by the master side).
+        unsafe {
+            let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0);
+            assert!(!c.is_null());
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+            // a master's own buffer posing as a state
+            let mut garbage = [0xA5u8; 64];
+            let foreign = garbage.as_mut_ptr() as fmi2FMUstate;
+            assert_eq!(fmi2SetFMUstate(c, foreign), fmi2Error);
+            assert!(not_live(&log));
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            let mut size = 0usize;
+            assert_eq!(fmi2SerializedFMUstateSize(c, foreign, &mut size), fmi2Error);
+            assert!(not_live(&log));
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            let mut buf = [0 as fmi2Byte; 16];
+            assert_eq!(fmi2SerializeFMUstate(c, foreign, buf.as_mut_ptr(), buf.len()), fmi2Error);
+            assert!(not_live(&log));
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            let mut slot = foreign;
+            assert_eq!(fmi2FreeFMUstate(c, &mut slot), fmi2Error);
+            assert!(not_live(&log));
+            assert_eq!(slot, foreign, "a foreign pointer is not touched");
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            assert_eq!(fmi2GetFMUstate(c, &mut slot), fmi2Error, "*FMUstate foreign: not overwritten");
+            assert!(not_live(&log));
+            assert!(garbage.iter().all(|&b| b == 0xA5), "the foreign buffer was not written");
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            // NULL pointer to the state variable: ignored
+            assert_eq!(fmi2FreeFMUstate(c, null_mut()), fmi2OK);
+            // a freed state
+            let mut st: fmi2FMUstate = null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut st), fmi2OK);
+            let stale = st;
+            assert_eq!(fmi2FreeFMUstate(c, &mut st), fmi2OK);
+            assert!(st.is_null());
+            assert_eq!(fmi2SetFMUstate(c, stale), fmi2Error);
+            assert!(not_live(&log));
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            // a state of another instance is usable while that instance lives, refused after
+            let d = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0);
+            assert!(!d.is_null());
+            let mut other: fmi2FMUstate = null_mut();
+            assert_eq!(fmi2GetFMUstate(d, &mut other), fmi2OK);
+            assert_eq!(fmi2SetFMUstate(c, other), fmi2OK);
+            fmi2FreeInstance(d);
+            assert_eq!(fmi2SetFMUstate(c, other), fmi2Error, "freed with its instance");
+            assert!(not_live(&log));
+            fmi2FreeInstance(c);
+        }
+    }
+
     #[test]
     fn full_run_through_the_c_abi() {
         let dir = std::env::temp_dir().join(format!("fmi2 abi res {}", std::process::id()));

@@ -7,10 +7,13 @@
 //!
 //! # Safety (for every function)
 //! `c` must be NULL or a pointer returned by [`instantiate`] for the same `M` and not yet
-//! freed; array pointers must be NULL or valid for the given number of elements; FMU-state
-//! pointers must be NULL or come from this FMU. These are the FMI 2.0 calling rules.
+//! freed; array pointers must be NULL or valid for the given number of elements. These are
+//! the FMI 2.0 calling rules. FMU-state pointers are checked against a registry of live
+//! states before they are dereferenced, so a foreign, garbage or freed `fmi2FMUstate` is
+//! refused with `fmi2Error` and a message (the pointer *to* the master's `fmi2FMUstate`
+//! variable must still be NULL or valid).
 
-use super::fmu_state::FmuState;
+use super::fmu_state::{is_live, register_live, take_owned_by, unregister_live, FmuState};
 use super::instance::{panic_message, Instance};
 use super::logger::{LogSink, Logger};
 use super::model::FmuModel;
@@ -168,6 +171,15 @@ pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
         // SAFETY: `c` came from `Box::into_raw` in `instantiate::<M>` and is freed once.
         drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
     }));
+    // FMU states this instance created and the master did not free (FMI 2.0: fmi2FreeInstance
+    // frees all memory allocated by the FMU's functions).
+    for addr in take_owned_by::<M>(c as usize) {
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            // SAFETY: `addr` was registered by `place_state` for a `Box<FmuState<M>>` and
+            // has just been removed from the registry, so it is freed exactly once.
+            drop(unsafe { Box::from_raw(addr as *mut FmuState<M>) });
+        }));
+    }
 }
 
 /// `fmi2SetDebugLogging`.
@@ -417,10 +429,16 @@ pub unsafe fn set_string<M: FmuModel>(
     })
 }
 
-/// Store `s` into `*slot`: allocate if `*slot` is NULL, else overwrite the state there.
+/// Message for an `fmi2FMUstate` that is not in the live-state registry.
+const NOT_LIVE: &str = "is not a live FMU state of this FMU (never returned by fmi2GetFMUstate or \
+     fmi2DeSerializeFMUstate, already freed, or freed with its instance)";
+
+/// Store `s` into `*slot`: allocate (and register for `owner`) if `*slot` is NULL, else
+/// overwrite the live state there.
 unsafe fn place_state<M: FmuModel>(
     inst: &mut Instance<M>,
     func: FmiFunction,
+    owner: fmi2Component,
     slot: *mut fmi2FMUstate,
     s: FmuState<M>,
 ) -> fmi2Status {
@@ -428,12 +446,18 @@ unsafe fn place_state<M: FmuModel>(
     // fmi2FMUstate variable.
     let current = unsafe { *slot };
     if current.is_null() {
+        let p = Box::into_raw(Box::new(s));
+        register_live::<M>(p as usize, owner as usize);
         // SAFETY: as above.
-        unsafe { *slot = Box::into_raw(Box::new(s)) as fmi2FMUstate };
+        unsafe { *slot = p as fmi2FMUstate };
         fmi2OK
     } else {
-        // SAFETY: a non-NULL *FMUstate must be a state previously returned by this FMU
-        // (FMI 2.0 section 2.1.8); the tag check below catches some misuse.
+        if !is_live::<M>(current as usize) {
+            return inst
+                .fail(func, &format!("*FMUstate is not NULL and {NOT_LIVE}; set it to NULL to get a new state"));
+        }
+        // SAFETY: `current` is in the live-state registry, so it is a `Box<FmuState<M>>`
+        // allocated by `place_state` and not yet freed.
         let existing = unsafe { &mut *(current as *mut FmuState<M>) };
         if !existing.tag_ok() {
             return inst.fail(func, "*FMUstate is not NULL and not a state of this FMU");
@@ -455,7 +479,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: *mut fmi2F
         }
         match inst.get_fmu_state() {
             // SAFETY: `fmu_state` is non-NULL (checked above).
-            Ok(s) => unsafe { place_state(inst, f, fmu_state, s) },
+            Ok(s) => unsafe { place_state(inst, f, c, fmu_state, s) },
             Err(status) => status,
         }
     })
@@ -470,13 +494,18 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUsta
         if fmu_state.is_null() {
             return inst.fail(FmiFunction::SetFMUstate, "FMUstate is NULL");
         }
-        // SAFETY: non-NULL and, per FMI, a state returned by this FMU and not freed.
+        if !is_live::<M>(fmu_state as usize) {
+            return inst.fail(FmiFunction::SetFMUstate, &format!("FMUstate {NOT_LIVE}"));
+        }
+        // SAFETY: in the live-state registry: a `Box<FmuState<M>>` not yet freed.
         let s = unsafe { &*(fmu_state as *const FmuState<M>) };
         inst.set_fmu_state(s)
     })
 }
 
-/// `fmi2FreeFMUstate`: frees the state and sets `*FMUstate` to NULL.
+/// `fmi2FreeFMUstate`: frees the state and sets `*FMUstate` to NULL. A NULL `FMUstate`
+/// or `*FMUstate` is ignored (FMI 2.0 section 2.1.8: "If a null pointer is provided, the
+/// call is ignored").
 ///
 /// # Safety
 /// See the module documentation.
@@ -484,18 +513,21 @@ pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: *mut fmi2
     with_instance::<M>(c, FmiFunction::FreeFMUstate, |inst| {
         let f = FmiFunction::FreeFMUstate;
         if fmu_state.is_null() {
-            return inst.fail(f, "FMUstate is NULL");
+            return inst.free_fmu_state(None);
         }
         // SAFETY: non-NULL pointer to the master's fmi2FMUstate variable.
         let p = unsafe { *fmu_state };
         if p.is_null() {
             return inst.free_fmu_state(None);
         }
-        // SAFETY: non-NULL and, per FMI, a state returned by this FMU and not freed.
+        if !is_live::<M>(p as usize) {
+            return inst.fail(f, &format!("*FMUstate {NOT_LIVE}"));
+        }
+        // SAFETY: in the live-state registry: a `Box<FmuState<M>>` not yet freed.
         let status = inst.free_fmu_state(Some(unsafe { &*(p as *const FmuState<M>) }));
-        if status == fmi2OK {
-            // SAFETY: allocated by `Box::into_raw` in `place_state`, freed exactly once
-            // because the master's pointer is cleared.
+        if status == fmi2OK && unregister_live::<M>(p as usize) {
+            // SAFETY: allocated by `Box::into_raw` in `place_state` and just removed from
+            // the registry, so freed exactly once; the master's pointer is cleared.
             unsafe {
                 drop(Box::from_raw(p as *mut FmuState<M>));
                 *fmu_state = std::ptr::null_mut();
@@ -522,7 +554,10 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
         if size.is_null() {
             return inst.fail(f, "size is NULL");
         }
-        // SAFETY: non-NULL and, per FMI, a live state returned by this FMU.
+        if !is_live::<M>(fmu_state as usize) {
+            return inst.fail(f, &format!("FMUstate {NOT_LIVE}"));
+        }
+        // SAFETY: in the live-state registry: a `Box<FmuState<M>>` not yet freed.
         let s = unsafe { &mut *(fmu_state as *mut FmuState<M>) };
         match inst.serialized_fmu_state_size(s) {
             Ok(n) => {
@@ -554,7 +589,10 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
         let Ok(buf) = (unsafe { c_slice_mut(serialized_state as *mut u8, size) }) else {
             return inst.fail(f, "serializedState is NULL but size > 0");
         };
-        // SAFETY: non-NULL and, per FMI, a live state returned by this FMU.
+        if !is_live::<M>(fmu_state as usize) {
+            return inst.fail(f, &format!("FMUstate {NOT_LIVE}"));
+        }
+        // SAFETY: in the live-state registry: a `Box<FmuState<M>>` not yet freed.
         let s = unsafe { &mut *(fmu_state as *mut FmuState<M>) };
         inst.serialize_fmu_state(s, buf)
     })
@@ -581,7 +619,7 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
         };
         match inst.deserialize_fmu_state(bytes) {
             // SAFETY: `fmu_state` is non-NULL (checked above).
-            Ok(s) => unsafe { place_state(inst, f, fmu_state, s) },
+            Ok(s) => unsafe { place_state(inst, f, c, fmu_state, s) },
             Err(status) => status,
         }
     })

@@ -16,6 +16,9 @@
 
 use super::model::FmuModel;
 use super::state::ModelState;
+use std::any::TypeId;
+use std::collections::BTreeMap;
+use std::sync::{Mutex, MutexGuard};
 
 /// Magic bytes opening a serialized state.
 pub const MAGIC: [u8; 8] = *b"RSFMI2ST";
@@ -23,6 +26,57 @@ pub const MAGIC: [u8; 8] = *b"RSFMI2ST";
 pub const FORMAT_VERSION: u32 = 1;
 /// Tag stored in every in-memory [`FmuState`] to detect foreign pointers.
 pub(crate) const LIVE_TAG: u64 = 0x5253_464d_4932_5354;
+
+/// Every live `fmi2FMUstate` handed out by the C layer: address -> (type of the
+/// `FmuState<M>` behind it, address of the instance that created it). The C functions
+/// look a pointer up here before dereferencing it, so a foreign, garbage or already freed
+/// state pointer is refused with a message instead of being read; `fmi2FreeInstance`
+/// frees the states its instance created and the master did not free.
+static LIVE_STATES: Mutex<BTreeMap<usize, (TypeId, usize)>> = Mutex::new(BTreeMap::new());
+
+fn live_states() -> MutexGuard<'static, BTreeMap<usize, (TypeId, usize)>> {
+    // A panic while holding the lock cannot leave the map half-updated (single inserts and
+    // removes), so a poisoned lock is still usable.
+    LIVE_STATES.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Record `addr` as a live state of model `M` created by the instance at `owner`.
+pub(crate) fn register_live<M: FmuModel>(addr: usize, owner: usize) {
+    live_states().insert(addr, (TypeId::of::<FmuState<M>>(), owner));
+}
+
+/// Whether `addr` is a live state of model `M` (created and not yet freed).
+pub(crate) fn is_live<M: FmuModel>(addr: usize) -> bool {
+    live_states().get(&addr).is_some_and(|(t, _)| *t == TypeId::of::<FmuState<M>>())
+}
+
+/// Forget `addr`; true if it was a live state of model `M`.
+pub(crate) fn unregister_live<M: FmuModel>(addr: usize) -> bool {
+    let mut map = live_states();
+    if map.get(&addr).is_some_and(|(t, _)| *t == TypeId::of::<FmuState<M>>()) {
+        map.remove(&addr);
+        true
+    } else {
+        false
+    }
+}
+
+/// Forget and return the live states of model `M` created by the instance at `owner`.
+pub(crate) fn take_owned_by<M: FmuModel>(owner: usize) -> Vec<usize> {
+    let mut map = live_states();
+    let ty = TypeId::of::<FmuState<M>>();
+    let owned: Vec<usize> = map.iter().filter(|(_, (t, o))| *t == ty && *o == owner).map(|(a, _)| *a).collect();
+    for a in &owned {
+        map.remove(a);
+    }
+    owned
+}
+
+/// Number of live FMU states of model `M` in this process (diagnostics and leak tests).
+pub fn live_state_count<M: FmuModel>() -> usize {
+    let ty = TypeId::of::<FmuState<M>>();
+    live_states().values().filter(|(t, _)| *t == ty).count()
+}
 
 /// 64-bit FNV-1a hash.
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
