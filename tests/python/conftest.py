@@ -175,7 +175,8 @@ def new_slave(extracted_fmu: Path, model_description, vrs):
     `new_slave(name, start_values={name: value}, initialize=True, start_time=0.0)` instantiates (with a
     collecting logger, available as `slave.log`, a LogSink), sets up the experiment, applies the start
     values by type (float -> Real, bool -> Boolean, int -> Integer) and runs initialisation unless
-    `initialize=False`. All slaves are freed (terminate + freeInstance) at teardown; errors there are ignored.
+    `initialize=False`. All slaves are freed (terminate + freeInstance) at teardown, errors there ignored;
+    a test that frees a slave itself sets `slave.freed = True` so that teardown leaves it alone.
     """
     from fmpy.fmi2 import FMU2Slave
 
@@ -211,6 +212,8 @@ def new_slave(extracted_fmu: Path, model_description, vrs):
 
     yield make
     for slave in made:
+        if getattr(slave, "freed", False):
+            continue
         try:
             slave.terminate()
         except Exception:
