@@ -77,3 +77,78 @@ def test_bad_parameters_are_refused_with_a_message(fmu_path, start, expect):
     with pytest.raises(FMICallException):
         simulate_fmu(str(fmu_path), stop_time=1.0, output_interval=0.1, start_values=start, logger=logger)
     assert any(all(e in m for e in expect) for m in messages), messages
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Bad input through the low-level API (issue 4, item 7): each call returns fmi2Error (fmpy raises FMICallException
+# with status 3), the FMU logs a message naming the problem even with loggingOn=False, and the process carries on.
+
+
+def refused(slave, call, *expect):
+    """Run `call`, require fmi2Error and a logged error message containing every string in `expect`."""
+    slave.log.records.clear()
+    with pytest.raises(FMICallException) as info:
+        call()
+    assert info.value.status == 3, f"expected fmi2Error, got {info.value}"
+    errors = slave.log.errors()
+    assert any(all(e in m for e in expect) for m in errors), (expect, errors)
+    return errors
+
+
+def test_lever_arms_equal_are_refused(new_slave, vrs):
+    # L_A >= L_B: the equality edge (the parametrised test above covers L_A > L_B); L_B read from the FMU
+    slave = new_slave("equal_arms", initialize=False)
+    slave.enterInitializationMode()
+    l_b = slave.getReal([vrs["lever.L_B"]])[0]
+    refused(slave, lambda: slave.setReal([vrs["lever.L_A"]], [l_b]), "lever.L_A", "lever.L_B")
+
+
+def test_lever_arms_inverted_by_shortening_l_b_are_refused(new_slave, vrs):
+    slave = new_slave("short_b", initialize=False)
+    slave.enterInitializationMode()
+    l_a = slave.getReal([vrs["lever.L_A"]])[0]
+    refused(slave, lambda: slave.setReal([vrs["lever.L_B"]], [0.5 * l_a]), "lever.L_B")
+
+
+@pytest.mark.parametrize("name", ["vessel.position.z", "vessel.orientation.pitch", "vessel.angular_velocity.y",
+                                  "vessel.acceleration.x"])
+@pytest.mark.parametrize("value", [float("nan"), float("inf")])
+def test_non_finite_vessel_input_is_refused(new_slave, vrs, name, value):
+    slave = new_slave("nan_input")
+    slave.doStep(0.0, 0.1)
+    refused(slave, lambda: slave.setReal([vrs[name]], [value]), name)
+
+
+def test_non_finite_vessel_input_through_simulate_fmu(fmu_path):
+    t = np.array([0.0, 0.5, 0.5, 1.0])
+    inp = np.array(list(zip(t, [0.0, 0.0, np.nan, np.nan])), dtype=[("time", np.float64), ("vessel.position.z", np.float64)])
+    messages = []
+
+    def logger(component_env, instance_name, status, category, message):
+        messages.append(message.decode())
+
+    with pytest.raises(FMICallException):
+        simulate_fmu(str(fmu_path), stop_time=1.0, output_interval=0.1, input=inp, logger=logger)
+    assert any("vessel.position.z" in m for m in messages), messages
+
+
+@pytest.mark.parametrize("setup", [False, True])
+def test_do_step_before_initialisation_is_refused(new_slave, setup):
+    slave = new_slave("early", initialize=False)  # new_slave has called fmi2SetupExperiment
+    if not setup:
+        slave.reset()  # back to plain Instantiated, without an experiment
+    refused(slave, lambda: slave.doStep(0.0, 0.1), "fmi2DoStep", "Instantiated")
+
+
+@pytest.mark.parametrize("call, ty", [("getReal", "Real"), ("getInteger", "Integer"), ("getBoolean", "Boolean")])
+def test_get_with_an_unknown_value_reference_is_refused(new_slave, vrs, call, ty):
+    slave = new_slave("unknown_vr")
+    unknown = max(vrs.values()) + 1000
+    refused(slave, lambda: getattr(slave, call)([unknown]), "unknown", ty, str(unknown))
+    # the instance and the process survive: fmi2Reset and a new run work
+    slave.reset()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    slave.doStep(0.0, 0.1)
+    assert np.isfinite(slave.getReal([vrs["payload.position.z"]])[0])
