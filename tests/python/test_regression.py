@@ -1,0 +1,74 @@
+"""Regression against the stored references `tests/regression/*_ref.csv` (issue 4, item 9).
+
+Each case of `tests/regression/cases.py` is rerun through `fmpy.simulate_fmu` on the built FMU and every stored
+output is compared with its reference within the per-output tolerance of `cases.TOLERANCES` (absolute + relative,
+derived from the integrator's convergence tolerance; see tests/regression/README.md). A failure after an intended
+physics change means: regenerate with `.venv/bin/python tests/regression/regenerate.py` and commit the diff.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "regression"))
+import cases  # noqa: E402
+
+HOW = (
+    "If this change of the physics is intended, regenerate the references with\n"
+    f"    {cases.REGENERATE}\n"
+    "and commit tests/regression/*_ref.csv with the change (review the diff); otherwise it is a regression."
+)
+
+
+@pytest.mark.parametrize("case", cases.CASES, ids=[c["name"] for c in cases.CASES])
+def test_fmu_reproduces_its_reference(fmu_path, model_description, case):
+    path = cases.ref_path(case)
+    assert path.is_file(), f"{path} is missing.\n{HOW}"
+    meta, ref_t, ref_names, ref = cases.read_ref(case)
+    assert meta.get("definition") == cases.definition_json(case), (
+        f"{path.name} was written for another definition of case {case['name']!r} than tests/regression/cases.py "
+        f"has now.\n{HOW}"
+    )
+    t, names, values = cases.run_case(fmu_path, case, model_description)
+    assert names == ref_names, (
+        f"{path.name} stores the outputs {ref_names}, the FMU now gives {names} "
+        f"(a variable added or removed).\n{HOW}"
+    )
+    assert np.array_equal(t, ref_t), f"{path.name}: the sample times differ"
+
+    problems = []
+    for j, name in enumerate(names):
+        atol, rtol = cases.TOLERANCES[name]
+        err = np.abs(values[:, j] - ref[:, j])
+        allowed = atol + rtol * np.abs(ref[:, j])
+        bad = err > allowed
+        if bad.any():
+            k = int(np.argmax(err - allowed))
+            problems.append(
+                f"  {name}: {bad.sum()} of {len(err)} samples outside |d| <= {atol:g} + {rtol:g} |ref|; worst at "
+                f"t = {t[k]:g} s: {values[k, j]!r} against {ref[k, j]!r} (d = {values[k, j] - ref[k, j]:.3e})"
+            )
+    assert not problems, f"case {case['name']}: the FMU no longer reproduces {path.name}:\n" + "\n".join(problems) + (
+        "\n" + HOW
+    )
+
+
+def test_references_are_not_trivial():
+    """The moving cases do move the mechanism, and the still and disengaged cases behave as their names say."""
+    by = {c["name"]: cases.read_ref(c) for c in cases.CASES}
+
+    def col(name, var):
+        _, _, names, values = by[name]
+        return values[:, names.index(var)]
+
+    assert np.ptp(col("still_vessel", "payload.position.z")) < 1e-4
+    for name in ("heave_T6", "heave_T9.64", "heave_T16", "sea_state_600s"):
+        assert np.ptp(col(name, "lever.angle")) > 1e-3, name
+    # locked lever: no lever motion, the payload follows the crane tip
+    assert np.ptp(col("disengaged_heave_T9.64", "lever.angle")) < 1e-9
+    tip, pay = col("disengaged_heave_T9.64", "crane_tip.position.z"), col("disengaged_heave_T9.64", "payload.position.z")
+    assert abs(np.std(pay[120:]) / np.std(tip[120:]) - 1.0) < 0.05
