@@ -8,14 +8,25 @@ physics change means: regenerate with `.venv/bin/python tests/regression/regener
 
 from __future__ import annotations
 
+import importlib.util
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "regression"))
-import cases  # noqa: E402
+
+def _load_cases():
+    """tests/regression/cases.py under a name of its own (a plain `import cases` could collide)."""
+    path = Path(__file__).resolve().parents[1] / "regression" / "cases.py"
+    spec = importlib.util.spec_from_file_location("efhc_regression_cases", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+cases = _load_cases()
 
 HOW = (
     "If this change of the physics is intended, regenerate the references with\n"
