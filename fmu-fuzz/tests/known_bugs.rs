@@ -1,0 +1,102 @@
+//! Reproducers of FMU bugs found by the fuzzer and the extreme cases, in files this crate
+//! does not own (`src/fmu.rs`, the physics core). Ignored so that `main` stays green; run
+//! with `cargo test --release -p fmu-fuzz --test known_bugs -- --ignored`.
+
+mod common;
+
+use efhc::fmi2::dynlib::Fmi2Slave;
+use efhc::fmi2::types::*;
+use efhc::fmi2::{Causality, VarType};
+use std::time::Duration;
+
+fn init(slave: &Fmi2Slave) {
+    assert_eq!(slave.setup_experiment(None, 0.0, None), fmi2OK);
+    assert_eq!(slave.enter_initialization_mode(), fmi2OK);
+}
+
+#[test]
+#[ignore = "src/fmu.rs: a huge (finite) vessel input is accepted and fmi2ExitInitializationMode/fmi2DoStep return fmi2OK with NaN outputs"]
+fn huge_initial_input_gives_nan_outputs_with_ok() {
+    let (lib, desc) = common::load();
+    let slave = Fmi2Slave::instantiate(&lib, "nan", &desc.guid, None, false, false).unwrap();
+    init(&slave);
+    let vr = desc.real_vr("vessel.angular_acceleration.z");
+    assert_eq!(slave.set_real(&[vr], &[f64::MAX]), fmi2OK);
+    let s = slave.exit_initialization_mode();
+    let outs = desc.vrs(VarType::Real, Causality::Output);
+    if s == fmi2OK {
+        let v = slave.get_real(&outs).expect("outputs readable");
+        let bad: Vec<(u32, f64)> = outs.iter().copied().zip(v).filter(|(_, x)| !x.is_finite()).collect();
+        assert!(bad.is_empty(), "fmi2OK but non-finite outputs {bad:?}");
+    } else {
+        assert!(!slave.take_log().is_empty(), "a refusal comes with a message");
+    }
+}
+
+#[test]
+#[ignore = "src/fmu.rs EfhcModel::restore: a state saved before fmi2Reset is restored into a simulation built with other fixed parameters"]
+fn fmu_state_restore_after_reinitialisation_with_other_parameters() {
+    let (lib, desc) = common::load();
+    let outs = desc.vrs(VarType::Real, Causality::Output);
+    let slave = Fmi2Slave::instantiate(&lib, "restore", &desc.guid, None, false, false).unwrap();
+    init(&slave);
+    assert_eq!(slave.exit_initialization_mode(), fmi2OK);
+    assert_eq!(slave.set_real(&[desc.real_vr("vessel.velocity.z")], &[1.0]), fmi2OK);
+    assert_eq!(slave.do_step(0.0, 0.1), fmi2OK);
+    let saved_outputs = slave.get_real(&outs).unwrap();
+    let mut state = slave.get_state().unwrap();
+    // re-initialise with another fixed parameter, then go back to the saved state
+    assert_eq!(slave.reset(), fmi2OK);
+    assert_eq!(slave.set_real(&[desc.real_vr("lever.mass")], &[80_000.0]), fmi2OK);
+    init(&slave);
+    assert_eq!(slave.exit_initialization_mode(), fmi2OK);
+    assert_eq!(slave.set_state(&state), fmi2OK);
+    let restored = slave.get_real(&outs).unwrap();
+    let lever_mass = slave.get_real(&[desc.real_vr("lever.mass")]).unwrap()[0];
+    assert_eq!(lever_mass, 50_000.0, "the parameter comes back with the state");
+    for ((vr, a), b) in outs.iter().zip(&saved_outputs).zip(&restored) {
+        assert_eq!(a.to_bits(), b.to_bits(), "output vr {vr}: saved {a}, restored {b}");
+    }
+    assert_eq!(slave.free_state(&mut state), fmi2OK);
+}
+
+/// Runs `f` on a thread and waits at most `limit`; `None` if it did not finish.
+fn within<T: Send + 'static>(limit: Duration, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(limit).ok()
+}
+
+#[test]
+#[ignore = "src/integrator.rs/src/fmu.rs: fmi2DoStep with a huge step (1e6 s and more) runs for hours instead of returning fmi2Error/fmi2Discard"]
+fn huge_communication_step_returns_promptly() {
+    let status = within(Duration::from_secs(20), || {
+        let (lib, desc) = common::load();
+        let slave = Fmi2Slave::instantiate(&lib, "huge-h", &desc.guid, None, false, false).unwrap();
+        init(&slave);
+        assert_eq!(slave.exit_initialization_mode(), fmi2OK);
+        let s = slave.do_step(0.0, 1e300);
+        (s, slave.take_log().len())
+    });
+    let (s, n) = status.expect("fmi2DoStep(h = 1e300) did not return within 20 s");
+    assert!(s == fmi2OK || n > 0, "non-OK status {} comes with a message", s.name());
+}
+
+#[test]
+#[ignore = "src/fmu.rs Params::apply: solver.max_step = 1e-300 is accepted; the first fmi2DoStep then never ends"]
+fn tiny_solver_max_step_is_refused_or_returns_promptly() {
+    let status = within(Duration::from_secs(20), || {
+        let (lib, desc) = common::load();
+        let slave = Fmi2Slave::instantiate(&lib, "tiny", &desc.guid, None, false, false).unwrap();
+        init(&slave);
+        let set = slave.set_real(&[desc.real_vr("solver.max_step")], &[1e-300]);
+        if set != fmi2OK {
+            return set;
+        }
+        assert_eq!(slave.exit_initialization_mode(), fmi2OK);
+        slave.do_step(0.0, 0.1)
+    });
+    status.expect("fmi2DoStep with solver.max_step = 1e-300 did not return within 20 s");
+}
