@@ -45,23 +45,25 @@ def test_fmu_reproduces_its_reference(fmu_path, model_description, case):
         f"has now.\n{HOW}"
     )
     t, names, values = cases.run_case(fmu_path, case, model_description)
-    assert names == ref_names, (
-        f"{path.name} stores the outputs {ref_names}, the FMU now gives {names} "
-        f"(a variable added or removed).\n{HOW}"
-    )
     assert np.array_equal(t, ref_t), f"{path.name}: the sample times differ"
 
     problems = []
-    for j, name in enumerate(names):
+    if names != ref_names:
+        problems.append(
+            f"  outputs: {path.name} stores {ref_names}, the FMU now gives {names} (a variable added or removed); "
+            "the common ones are compared below"
+        )
+    for name in (n for n in names if n in ref_names):
+        j, jr = names.index(name), ref_names.index(name)
         atol, rtol = cases.TOLERANCES[name]
-        err = np.abs(values[:, j] - ref[:, j])
-        allowed = atol + rtol * np.abs(ref[:, j])
+        err = np.abs(values[:, j] - ref[:, jr])
+        allowed = atol + rtol * np.abs(ref[:, jr])
         bad = err > allowed
         if bad.any():
             k = int(np.argmax(err - allowed))
             problems.append(
                 f"  {name}: {bad.sum()} of {len(err)} samples outside |d| <= {atol:g} + {rtol:g} |ref|; worst at "
-                f"t = {t[k]:g} s: {values[k, j]!r} against {ref[k, j]!r} (d = {values[k, j] - ref[k, j]:.3e})"
+                f"t = {t[k]:g} s: {float(values[k, j])!r} against {float(ref[k, jr])!r} (d = {values[k, j] - ref[k, jr]:.3e})"
             )
     assert not problems, f"case {case['name']}: the FMU no longer reproduces {path.name}:\n" + "\n".join(problems) + (
         "\n" + HOW
