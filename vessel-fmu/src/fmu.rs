@@ -1,0 +1,734 @@
+//! The vessel model behind the project's generic FMI 2.0 layer: inputs are the external load (meant to
+//! be connected to the EFHC FMU's `vessel_load.*`), outputs are exactly the EFHC FMU's vessel inputs.
+//!
+//! Static balance ("trim"): the vessel's mass already includes the crane load, and ballast (heave,
+//! roll, pitch) and DP (surge, sway, yaw) hold the mechanism's *static* load. With `trim.auto` the
+//! external load present at the start of the first step is taken as that static load and subtracted
+//! from then on, so a coupled system in calm water stays still; only load *changes* move the vessel.
+//! With `trim.auto = false` the `trim.*` parameters are subtracted instead.
+
+use crate::dynamics::{
+    acceleration, efhc_inputs, generalised_load, LinearVessel, Newmark, VesselSettings, VesselState,
+};
+use crate::hydro::{Hull, DEFAULT_HULL_JSON};
+use crate::waves::{tp_from_tz, SeaState, WaveField};
+use efhc::fmi2::logger::Logger;
+use efhc::fmi2::model::{Capabilities, DefaultExperiment, FmuModel, LogCategory, ModelInfo, StepOutcome};
+use efhc::fmi2::variables::{Causality as C, Initial, Start, Variability as V, Variable};
+use efhc::fmi2::xml::OspGroup;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+static INFO: ModelInfo = ModelInfo {
+    model_name: "vessel",
+    model_identifier: "vessel",
+    description: "6-DoF linear vessel (Cummins form with constant added mass and damping), hydrostatics, DP springs, extra roll damping, JONSWAP first-order wave excitation from a force-RAO table; outputs the EFHC FMU's vessel inputs",
+    generation_tool: concat!("efhc-fmu vessel-fmu ", env!("CARGO_PKG_VERSION")),
+    author: None,
+    version: Some(env!("CARGO_PKG_VERSION")),
+    copyright: None,
+    license: Some("MIT"),
+    log_categories: &[LogCategory { name: "logEvents", description: "Sea state, trim, natural periods" }],
+    default_experiment: DefaultExperiment { start_time: Some(0.0), stop_time: Some(10800.0), tolerance: None, step_size: Some(0.1) },
+    capabilities: Capabilities {
+        can_handle_variable_communication_step_size: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+    },
+    accept_inputs_before_initialization: true,
+};
+
+/// Input names (Real VR 0-5), in the order force x, y, z, moment x, y, z.
+pub const INPUT_NAMES: [&str; 6] = [
+    "external_load.force.x",
+    "external_load.force.y",
+    "external_load.force.z",
+    "external_load.moment.x",
+    "external_load.moment.y",
+    "external_load.moment.z",
+];
+
+/// Output names (Real VR 100-117): the EFHC FMU's vessel inputs, same names and order.
+pub const OUTPUT_NAMES: [&str; 18] = [
+    "vessel.position.x",
+    "vessel.position.y",
+    "vessel.position.z",
+    "vessel.orientation.roll",
+    "vessel.orientation.pitch",
+    "vessel.orientation.yaw",
+    "vessel.velocity.x",
+    "vessel.velocity.y",
+    "vessel.velocity.z",
+    "vessel.angular_velocity.x",
+    "vessel.angular_velocity.y",
+    "vessel.angular_velocity.z",
+    "vessel.acceleration.x",
+    "vessel.acceleration.y",
+    "vessel.acceleration.z",
+    "vessel.angular_acceleration.x",
+    "vessel.angular_acceleration.y",
+    "vessel.angular_acceleration.z",
+];
+const OUTPUT_UNITS: [&str; 6] = ["m", "rad", "m/s", "rad/s", "m/s2", "rad/s2"];
+const OUTPUT_DESCRIPTIONS: [&str; 6] = [
+    "reference point, global frame (Z up)",
+    "Euler angle, R = Rz(yaw) Ry(pitch) Rx(roll)",
+    "reference-point velocity, global frame",
+    "body rate, vessel frame",
+    "reference-point acceleration, global frame",
+    "angular acceleration, vessel frame",
+];
+
+/// Real value references of the other outputs and the parameters.
+mod vr {
+    pub const WAVE_ELEVATION: u32 = 118;
+    pub const TRIM_APPLIED: u32 = 119; // 119..=124
+    pub const HS: u32 = 200;
+    pub const TP: u32 = 201;
+    pub const TZ: u32 = 202;
+    pub const GAMMA: u32 = 203;
+    pub const HEADING: u32 = 204;
+    pub const OMEGA_MIN: u32 = 205;
+    pub const OMEGA_MAX: u32 = 206;
+    pub const RAMP: u32 = 207;
+    pub const OMEGA_REF: u32 = 208;
+    pub const DP_SURGE: u32 = 209;
+    pub const DP_SWAY: u32 = 210;
+    pub const DP_YAW: u32 = 211;
+    pub const ROLL_DAMPING: u32 = 212;
+    pub const TRIM: u32 = 213; // 213..=218
+    pub const MAX_STEP: u32 = 219;
+    pub const TP_USED: u32 = 220;
+    pub const PERIOD_HEAVE: u32 = 221;
+    pub const PERIOD_ROLL: u32 = 222;
+    pub const PERIOD_PITCH: u32 = 223;
+    // Integer
+    pub const SEED: u32 = 0;
+    pub const COMPONENTS: u32 = 1;
+    // Boolean
+    pub const TRIM_AUTO: u32 = 0;
+    pub const EXT_ENABLED: u32 = 1;
+}
+
+/// Parameter values (everything the user may set).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Significant wave height, m.
+    pub hs: f64,
+    /// Peak period, s (0: from `tz`).
+    pub tp: f64,
+    /// Zero-crossing period, s (used when `tp` is 0).
+    pub tz: f64,
+    /// JONSWAP peak factor.
+    pub gamma: f64,
+    /// Wave direction of travel, deg (180 = head seas).
+    pub heading: f64,
+    /// Lowest component frequency, rad/s.
+    pub omega_min: f64,
+    /// Highest component frequency, rad/s.
+    pub omega_max: f64,
+    /// Start-up ramp of the wave loads, s.
+    pub ramp_time: f64,
+    /// Frequency of the constant added mass and damping, rad/s.
+    pub omega_ref: f64,
+    /// DP springs: surge N/m, sway N/m, yaw N.m/rad.
+    pub dp: [f64; 3],
+    /// Additional roll damping, N.m.s/rad.
+    pub roll_damping: f64,
+    /// Static load held by ballast and DP when `trim_auto` is false (force N, moment N.m, global).
+    pub trim: [f64; 6],
+    /// Longest internal step, s.
+    pub max_step: f64,
+    /// Seed of the random sea.
+    pub seed: i32,
+    /// Number of wave components.
+    pub components: i32,
+    /// Take the static load from the inputs at the first step.
+    pub trim_auto: bool,
+    /// Apply the external load (false: one-way coupling, the vessel ignores its inputs).
+    pub external_enabled: bool,
+}
+
+impl Params {
+    fn defaults(hull: &Hull) -> Params {
+        let s = VesselSettings::from_hull(hull, 0.65);
+        Params {
+            hs: 1.5,
+            tp: 0.0,
+            tz: 7.5,
+            gamma: 3.3,
+            heading: 180.0,
+            omega_min: 0.2,
+            omega_max: 2.0,
+            ramp_time: 30.0,
+            omega_ref: s.omega_ref,
+            dp: [s.dp_surge, s.dp_sway, s.dp_yaw],
+            roll_damping: s.roll_damping,
+            trim: [0.0; 6],
+            max_step: 0.05,
+            seed: 1,
+            components: 200,
+            trim_auto: true,
+            external_enabled: true,
+        }
+    }
+
+    fn tp_used(&self) -> f64 {
+        if self.tp > 0.0 {
+            self.tp
+        } else if self.tz > 0.0 {
+            tp_from_tz(self.tz, self.gamma.max(1.0))
+        } else {
+            f64::NAN
+        }
+    }
+
+    fn settings(&self) -> VesselSettings {
+        VesselSettings {
+            omega_ref: self.omega_ref,
+            dp_surge: self.dp[0],
+            dp_sway: self.dp[1],
+            dp_yaw: self.dp[2],
+            roll_damping: self.roll_damping,
+        }
+    }
+
+    fn sea(&self) -> SeaState {
+        SeaState {
+            hs: self.hs,
+            tp: self.tp_used(),
+            gamma: self.gamma,
+            heading_deg: self.heading,
+            seed: self.seed as u32 as u64,
+            components: self.components.max(0) as usize,
+            omega_min: self.omega_min,
+            omega_max: self.omega_max,
+        }
+    }
+}
+
+/// Everything that evolves (the FMU state).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    params: Params,
+    inputs: [f64; 6],
+    start_time: f64,
+    initialized: bool,
+    state: VesselState,
+    trim_applied: [f64; 6],
+    trim_captured: bool,
+}
+
+/// The built pieces that follow from the parameters.
+#[derive(Debug, Clone)]
+struct Built {
+    vessel: LinearVessel,
+    waves: WaveField,
+    stepper: Option<Newmark>,
+}
+
+/// The vessel FMU model.
+pub struct VesselModel {
+    hull: Hull,
+    guid: String,
+    vars: Vec<Variable>,
+    s: Snapshot,
+    built: Option<Built>,
+}
+
+fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
+    let mut h = seed;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+/// GUID from the hull data text and the crate version.
+pub fn guid_for(hull_json: &str) -> String {
+    let text = format!("vessel-fmu {} {}", env!("CARGO_PKG_VERSION"), hull_json);
+    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let b = fnv1a(text.as_bytes(), 0x8422_2325_cbf2_9ce4);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+fn real(name: &str, vr: u32, c: C, v: V, unit: &str, desc: &str) -> Variable {
+    Variable::real(name, vr, c, v).with_description(desc).with_unit(unit)
+}
+
+fn table(p: &Params) -> Vec<Variable> {
+    let mut vars = Vec::new();
+    for (i, name) in INPUT_NAMES.iter().enumerate() {
+        let (unit, desc) = if i < 3 {
+            ("N", "external force on the vessel, global frame (connect vessel_load.force.*)")
+        } else {
+            ("N.m", "external moment about the reference point, global frame (connect vessel_load.moment.*)")
+        };
+        vars.push(real(name, i as u32, C::Input, V::Continuous, unit, desc).with_start(Start::Real(0.0)));
+    }
+    for (i, name) in OUTPUT_NAMES.iter().enumerate() {
+        vars.push(real(
+            name,
+            100 + i as u32,
+            C::Output,
+            V::Continuous,
+            OUTPUT_UNITS[i / 3],
+            OUTPUT_DESCRIPTIONS[i / 3],
+        ));
+    }
+    vars.push(real(
+        "wave.elevation",
+        vr::WAVE_ELEVATION,
+        C::Output,
+        V::Continuous,
+        "m",
+        "undisturbed wave elevation at the reference point (with the start-up ramp)",
+    ));
+    let trim_names = ["force.x", "force.y", "force.z", "moment.x", "moment.y", "moment.z"];
+    for (i, n) in trim_names.iter().enumerate() {
+        let unit = if i < 3 { "N" } else { "N.m" };
+        vars.push(real(
+            &format!("trim.applied.{n}"),
+            vr::TRIM_APPLIED + i as u32,
+            C::Output,
+            V::Discrete,
+            unit,
+            "static external load held by ballast and DP (subtracted from the input)",
+        ));
+    }
+    let fixed = |name: &str, vr: u32, val: f64, unit: &str, desc: &str| {
+        real(name, vr, C::Parameter, V::Fixed, unit, desc).with_initial(Initial::Exact).with_start(Start::Real(val))
+    };
+    vars.push(fixed("sea.Hs", vr::HS, p.hs, "m", "significant wave height (0: calm water)"));
+    vars.push(fixed("sea.Tp", vr::TP, p.tp, "s", "JONSWAP peak period; 0: derived from sea.Tz"));
+    vars.push(fixed("sea.Tz", vr::TZ, p.tz, "s", "zero-crossing period, used when sea.Tp is 0"));
+    vars.push(fixed("sea.gamma", vr::GAMMA, p.gamma, "1", "JONSWAP peak enhancement factor"));
+    vars.push(fixed(
+        "sea.heading",
+        vr::HEADING,
+        p.heading,
+        "deg",
+        "direction of wave travel relative to the vessel x axis (180 = head seas, 90 = waves travelling toward port)",
+    ));
+    vars.push(fixed("sea.omega_min", vr::OMEGA_MIN, p.omega_min, "rad/s", "lowest wave component frequency"));
+    vars.push(fixed("sea.omega_max", vr::OMEGA_MAX, p.omega_max, "rad/s", "highest wave component frequency"));
+    vars.push(fixed("sea.ramp_time", vr::RAMP, p.ramp_time, "s", "cosine start-up ramp of the wave loads"));
+    vars.push(fixed(
+        "hydro.omega_ref",
+        vr::OMEGA_REF,
+        p.omega_ref,
+        "rad/s",
+        "frequency at which the constant added mass and radiation damping are taken",
+    ));
+    vars.push(fixed("dp.surge_stiffness", vr::DP_SURGE, p.dp[0], "N/m", "DP spring in surge (thesis Table 3.5)"));
+    vars.push(fixed("dp.sway_stiffness", vr::DP_SWAY, p.dp[1], "N/m", "DP spring in sway (thesis Table 3.5)"));
+    vars.push(fixed("dp.yaw_stiffness", vr::DP_YAW, p.dp[2], "N.m/rad", "DP spring in yaw (thesis Table 3.5)"));
+    vars.push(fixed(
+        "roll.extra_damping",
+        vr::ROLL_DAMPING,
+        p.roll_damping,
+        "N.m.s/rad",
+        "additional (viscous) roll damping (thesis Table 3.5)",
+    ));
+    for (i, n) in trim_names.iter().enumerate() {
+        let unit = if i < 3 { "N" } else { "N.m" };
+        vars.push(fixed(
+            &format!("trim.{n}"),
+            vr::TRIM + i as u32,
+            p.trim[i],
+            unit,
+            "static external load held by ballast and DP when trim.auto is false, global frame",
+        ));
+    }
+    vars.push(fixed("solver.max_step", vr::MAX_STEP, p.max_step, "s", "longest internal integration step"));
+    let calc =
+        |name: &str, vr: u32, unit: &str, desc: &str| real(name, vr, C::CalculatedParameter, V::Fixed, unit, desc);
+    vars.push(calc("sea.Tp_used", vr::TP_USED, "s", "peak period in use"));
+    vars.push(calc(
+        "vessel.natural_period.heave",
+        vr::PERIOD_HEAVE,
+        "s",
+        "undamped heave natural period (constant added mass)",
+    ));
+    vars.push(calc(
+        "vessel.natural_period.roll",
+        vr::PERIOD_ROLL,
+        "s",
+        "undamped roll natural period (coupled with sway)",
+    ));
+    vars.push(calc(
+        "vessel.natural_period.pitch",
+        vr::PERIOD_PITCH,
+        "s",
+        "undamped pitch natural period (coupled with surge)",
+    ));
+    vars.push(
+        Variable::integer("sea.seed", vr::SEED, C::Parameter, V::Fixed)
+            .with_initial(Initial::Exact)
+            .with_start(Start::Integer(p.seed))
+            .with_description("seed of the random phases and frequencies"),
+    );
+    vars.push(
+        Variable::integer("sea.components", vr::COMPONENTS, C::Parameter, V::Fixed)
+            .with_initial(Initial::Exact)
+            .with_start(Start::Integer(p.components))
+            .with_description("number of wave components between sea.omega_min and sea.omega_max"),
+    );
+    vars.push(
+        Variable::boolean("trim.auto", vr::TRIM_AUTO, C::Parameter, V::Fixed)
+            .with_initial(Initial::Exact)
+            .with_start(Start::Boolean(p.trim_auto))
+            .with_description(
+                "true: the external load at the start of the first step is the static load held by ballast and DP",
+            ),
+    );
+    vars.push(
+        Variable::boolean("external_load.enabled", vr::EXT_ENABLED, C::Parameter, V::Tunable)
+            .with_initial(Initial::Exact)
+            .with_start(Start::Boolean(p.external_enabled))
+            .with_description("false: the vessel ignores its external-load inputs (one-way coupling)"),
+    );
+    vars
+}
+
+/// Natural periods (heave, roll, pitch), s: the eigen-periods nearest the single-dof estimates.
+fn natural_periods(v: &LinearVessel) -> [f64; 3] {
+    let wn = v.natural_frequencies();
+    [2usize, 3, 4].map(|d| {
+        let w1 = (v.stiffness[(d, d)] / v.inertia[(d, d)]).sqrt();
+        let w = wn.iter().copied().min_by(|a, b| (a - w1).abs().partial_cmp(&(b - w1).abs()).unwrap()).unwrap_or(w1);
+        2.0 * std::f64::consts::PI / w
+    })
+}
+
+impl VesselModel {
+    /// A model for the given hull data (`hull_json` also fixes the GUID).
+    pub fn for_hull_json(hull_json: &str) -> Result<VesselModel, String> {
+        let hull = Hull::from_json(hull_json)?;
+        let params = Params::defaults(&hull);
+        Ok(VesselModel {
+            guid: guid_for(hull_json),
+            vars: table(&params),
+            s: Snapshot {
+                params,
+                inputs: [0.0; 6],
+                start_time: 0.0,
+                initialized: false,
+                state: VesselState::default(),
+                trim_applied: [0.0; 6],
+                trim_captured: false,
+            },
+            hull,
+            built: None,
+        })
+    }
+
+    fn build(&self) -> Result<Built, String> {
+        let p = &self.s.params;
+        if !(p.max_step > 0.0) {
+            return Err(format!("solver.max_step = {} s must be > 0", p.max_step));
+        }
+        if p.hs < 0.0 {
+            return Err(format!("sea.Hs = {} m must be >= 0", p.hs));
+        }
+        if p.hs > 0.0 && !(p.tp_used() > 0.0) {
+            return Err(format!("sea.Tp = {} s and sea.Tz = {} s: one of them must be > 0", p.tp, p.tz));
+        }
+        let (lo, hi) = self.hull.omega_range();
+        if !(p.omega_ref >= lo && p.omega_ref <= hi) {
+            return Err(format!(
+                "hydro.omega_ref = {} rad/s must lie in the hull table's {lo} ... {hi} rad/s",
+                p.omega_ref
+            ));
+        }
+        if p.dp.iter().any(|k| *k < 0.0) || p.roll_damping < 0.0 {
+            return Err("DP stiffnesses and roll.extra_damping must be >= 0".into());
+        }
+        let vessel = LinearVessel::new(&self.hull, &p.settings());
+        let waves = WaveField::irregular(&p.sea(), &self.hull, p.ramp_time.max(0.0))?;
+        Ok(Built { vessel, waves, stepper: None })
+    }
+
+    fn load_at(&self, b: &Built, t: f64, q: &[f64; 6]) -> [f64; 6] {
+        let mut f = b.waves.load(t - self.s.start_time);
+        if self.s.params.external_enabled {
+            let x = &self.s.inputs;
+            let tr = &self.s.trim_applied;
+            let force = [x[0] - tr[0], x[1] - tr[1], x[2] - tr[2]];
+            let moment = [x[3] - tr[3], x[4] - tr[4], x[5] - tr[5]];
+            let g = generalised_load(q, &force, &moment);
+            for d in 0..6 {
+                f[d] += g[d];
+            }
+        }
+        f
+    }
+
+    fn outputs(&self) -> [f64; 18] {
+        efhc_inputs(&self.s.state)
+    }
+}
+
+impl FmuModel for VesselModel {
+    type Snapshot = Snapshot;
+
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn instantiate(_instance_name: &str, resource_dir: Option<&Path>, log: &mut Logger) -> Result<Self, String> {
+        match resource_dir.map(|d| d.join("hydrodynamics.json")) {
+            Some(path) if path.is_file() => {
+                let text =
+                    std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+                VesselModel::for_hull_json(&text).map_err(|e| format!("{}: {e}", path.display()))
+            }
+            Some(path) => {
+                log.warning(&format!("{} not found: using the built-in hull data", path.display()));
+                VesselModel::for_hull_json(DEFAULT_HULL_JSON)
+            }
+            None => VesselModel::for_hull_json(DEFAULT_HULL_JSON),
+        }
+    }
+
+    fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+
+    fn osp_groups(&self) -> Vec<OspGroup> {
+        vec![
+            OspGroup::linear_displacement("vessel_position", &OUTPUT_NAMES[0..3]),
+            OspGroup::angular_displacement("vessel_orientation", &OUTPUT_NAMES[3..6]),
+            OspGroup::linear_velocity("vessel_velocity", &OUTPUT_NAMES[6..9]),
+            OspGroup::angular_velocity("vessel_angular_velocity", &OUTPUT_NAMES[9..12]),
+            OspGroup::generic("vessel_acceleration", &OUTPUT_NAMES[12..15]),
+            OspGroup::generic("vessel_angular_acceleration", &OUTPUT_NAMES[15..18]),
+            OspGroup::force("external_load_force", &INPUT_NAMES[0..3]),
+            OspGroup::torque("external_load_moment", &INPUT_NAMES[3..6]),
+        ]
+    }
+
+    fn get_real(&self, r: u32) -> f64 {
+        let p = &self.s.params;
+        match r {
+            0..=5 => self.s.inputs[r as usize],
+            100..=117 => self.outputs()[(r - 100) as usize],
+            vr::WAVE_ELEVATION => {
+                self.built.as_ref().map_or(0.0, |b| b.waves.elevation(self.s.state.t - self.s.start_time))
+            }
+            119..=124 => self.s.trim_applied[(r - vr::TRIM_APPLIED) as usize],
+            vr::HS => p.hs,
+            vr::TP => p.tp,
+            vr::TZ => p.tz,
+            vr::GAMMA => p.gamma,
+            vr::HEADING => p.heading,
+            vr::OMEGA_MIN => p.omega_min,
+            vr::OMEGA_MAX => p.omega_max,
+            vr::RAMP => p.ramp_time,
+            vr::OMEGA_REF => p.omega_ref,
+            vr::DP_SURGE => p.dp[0],
+            vr::DP_SWAY => p.dp[1],
+            vr::DP_YAW => p.dp[2],
+            vr::ROLL_DAMPING => p.roll_damping,
+            213..=218 => p.trim[(r - vr::TRIM) as usize],
+            vr::MAX_STEP => p.max_step,
+            vr::TP_USED => p.tp_used(),
+            vr::PERIOD_HEAVE | vr::PERIOD_ROLL | vr::PERIOD_PITCH => {
+                let v = LinearVessel::new(&self.hull, &p.settings());
+                natural_periods(&v)[(r - vr::PERIOD_HEAVE) as usize]
+            }
+            _ => unreachable!("layer checked vr {r}"),
+        }
+    }
+
+    fn get_integer(&self, r: u32) -> i32 {
+        match r {
+            vr::SEED => self.s.params.seed,
+            vr::COMPONENTS => self.s.params.components,
+            _ => unreachable!("layer checked vr {r}"),
+        }
+    }
+
+    fn get_boolean(&self, r: u32) -> bool {
+        match r {
+            vr::TRIM_AUTO => self.s.params.trim_auto,
+            vr::EXT_ENABLED => self.s.params.external_enabled,
+            _ => unreachable!("layer checked vr {r}"),
+        }
+    }
+
+    fn set_real(&mut self, r: u32, value: f64, _log: &mut Logger) -> Result<(), String> {
+        let p = &mut self.s.params;
+        match r {
+            0..=5 => self.s.inputs[r as usize] = value,
+            vr::HS => p.hs = value,
+            vr::TP => p.tp = value,
+            vr::TZ => p.tz = value,
+            vr::GAMMA if value < 1.0 => return Err(format!("sea.gamma = {value} must be >= 1")),
+            vr::GAMMA => p.gamma = value,
+            vr::HEADING => p.heading = value,
+            vr::OMEGA_MIN => p.omega_min = value,
+            vr::OMEGA_MAX => p.omega_max = value,
+            vr::RAMP => p.ramp_time = value,
+            vr::OMEGA_REF => p.omega_ref = value,
+            vr::DP_SURGE => p.dp[0] = value,
+            vr::DP_SWAY => p.dp[1] = value,
+            vr::DP_YAW => p.dp[2] = value,
+            vr::ROLL_DAMPING => p.roll_damping = value,
+            213..=218 => p.trim[(r - vr::TRIM) as usize] = value,
+            vr::MAX_STEP => p.max_step = value,
+            _ => return Err(format!("Real {r} cannot be set")),
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, r: u32, value: i32, _log: &mut Logger) -> Result<(), String> {
+        match r {
+            vr::SEED => self.s.params.seed = value,
+            vr::COMPONENTS if value < 1 => return Err(format!("sea.components = {value} must be >= 1")),
+            vr::COMPONENTS => self.s.params.components = value,
+            _ => return Err(format!("Integer {r} cannot be set")),
+        }
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, r: u32, value: bool, _log: &mut Logger) -> Result<(), String> {
+        match r {
+            vr::TRIM_AUTO => self.s.params.trim_auto = value,
+            vr::EXT_ENABLED => self.s.params.external_enabled = value,
+            _ => return Err(format!("Boolean {r} cannot be set")),
+        }
+        Ok(())
+    }
+
+    fn setup_experiment(&mut self, start_time: f64, _stop: Option<f64>, _tol: Option<f64>) -> Result<(), String> {
+        self.s.start_time = start_time;
+        self.s.state.t = start_time;
+        Ok(())
+    }
+
+    fn enter_initialization_mode(&mut self, _log: &mut Logger) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self, log: &mut Logger) -> Result<(), String> {
+        let b = self.build()?;
+        let p = self.s.params;
+        if !p.trim_auto {
+            self.s.trim_applied = p.trim;
+            self.s.trim_captured = true;
+        }
+        let t0 = self.s.start_time;
+        self.s.state = VesselState { t: t0, ..VesselState::default() };
+        let f = if self.s.trim_captured { self.load_at(&b, t0, &[0.0; 6]) } else { b.waves.load(0.0) };
+        self.s.state.a = acceleration(&b.vessel, &self.s.state.q, &self.s.state.v, &f);
+        let tn = natural_periods(&b.vessel);
+        log.info(
+            "logEvents",
+            &format!(
+                "sea Hs {} m, Tp {:.3} s, gamma {}, heading {} deg, {} components (Hs of the components {:.3} m); natural periods heave {:.2} s, roll {:.2} s, pitch {:.2} s",
+                p.hs,
+                p.tp_used(),
+                p.gamma,
+                p.heading,
+                b.waves.components.len(),
+                b.waves.hs(),
+                tn[0],
+                tn[1],
+                tn[2]
+            ),
+        );
+        self.built = Some(b);
+        self.s.initialized = true;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
+        if !self.s.trim_captured {
+            self.s.trim_applied = self.s.inputs;
+            self.s.trim_captured = true;
+            log.info(
+                "logEvents",
+                &format!("trim: static external load {:?} (N, N.m) held by ballast and DP", self.s.trim_applied),
+            );
+            // the acceleration at the step start with the trim in force
+            let b = self.built.as_ref().expect("initialized");
+            let f = self.load_at(b, t, &self.s.state.q);
+            self.s.state.a = acceleration(&b.vessel, &self.s.state.q, &self.s.state.v, &f);
+        }
+        let mut b = self.built.take().expect("initialized");
+        let n = (h / self.s.params.max_step - 1e-9).ceil().max(1.0);
+        let dt = h / n;
+        if b.stepper.as_ref().is_none_or(|s| (s.dt() - dt).abs() > 1e-12 * dt) {
+            b.stepper = Some(Newmark::new(&b.vessel, dt));
+        }
+        let stepper = b.stepper.as_ref().expect("just built");
+        let mut st = self.s.state;
+        st.t = t;
+        for k in 0..n as usize {
+            let t1 = if k + 1 == n as usize { t + h } else { t + dt * (k + 1) as f64 };
+            let f = self.load_at(&b, t1, &st.q);
+            st = stepper.step(&b.vessel, &st, &f);
+            st.t = t1;
+        }
+        self.built = Some(b);
+        if st.q.iter().chain(st.v.iter()).any(|x| !x.is_finite()) {
+            return StepOutcome::Error(format!("vessel state is not finite at t = {} s", t + h));
+        }
+        self.s.state = st;
+        StepOutcome::Ok
+    }
+
+    fn reset(&mut self, _log: &mut Logger) -> Result<(), String> {
+        let params = Params::defaults(&self.hull);
+        self.s = Snapshot {
+            params,
+            inputs: [0.0; 6],
+            start_time: 0.0,
+            initialized: false,
+            state: VesselState::default(),
+            trim_applied: [0.0; 6],
+            trim_captured: false,
+        };
+        self.built = None;
+        Ok(())
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        self.s.clone()
+    }
+
+    fn restore(&mut self, snapshot: &Snapshot) {
+        let params_changed = snapshot.params != self.s.params;
+        self.s = snapshot.clone();
+        if !self.s.initialized {
+            self.built = None;
+        } else if params_changed || self.built.is_none() {
+            self.built = self.build().ok();
+        }
+    }
+
+    fn serialize(snapshot: &Snapshot) -> Vec<u8> {
+        serde_json::to_vec(snapshot).expect("snapshot serializes")
+    }
+
+    fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+        serde_json::from_slice(bytes).map_err(|e| format!("vessel FMU state: {e}"))
+    }
+
+    fn last_successful_time(&self) -> f64 {
+        self.s.state.t
+    }
+}

@@ -1,0 +1,118 @@
+//! The vessel model through the FMI layer's model trait: calm-water statics with the trim, the static
+//! response to an external load, one-way mode, and FMU-state round trips.
+
+use efhc::fmi2::logger::Logger;
+use efhc::fmi2::model::{FmuModel, StepOutcome};
+use vessel::dynamics::{LinearVessel, VesselSettings};
+use vessel::fmu::VesselModel;
+use vessel::hydro::Hull;
+
+fn vr(m: &VesselModel, name: &str) -> u32 {
+    m.variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+}
+
+fn model(hs: f64) -> (VesselModel, Logger) {
+    let mut log = Logger::null("test");
+    let mut m = VesselModel::instantiate("v", None, &mut log).unwrap();
+    let hs_vr = vr(&m, "sea.Hs");
+    m.set_real(hs_vr, hs, &mut log).unwrap();
+    (m, log)
+}
+
+fn init(m: &mut VesselModel, log: &mut Logger) {
+    m.setup_experiment(0.0, None, None).unwrap();
+    m.enter_initialization_mode(log).unwrap();
+    m.exit_initialization_mode(log).unwrap();
+}
+
+fn run(m: &mut VesselModel, log: &mut Logger, t0: f64, t1: f64, h: f64) -> f64 {
+    let mut t = t0;
+    while t < t1 - 1e-9 {
+        assert_eq!(m.do_step(t, h, log), StepOutcome::Ok);
+        t += h;
+    }
+    t
+}
+
+fn outputs(m: &VesselModel) -> Vec<f64> {
+    (100..118).map(|r| m.get_real(r)).collect()
+}
+
+#[test]
+fn calm_water_with_a_static_load_stays_still_under_the_trim() {
+    let (mut m, mut log) = model(0.0);
+    // a large static load (payload weight at the boom tip and EF-wire pull) present from the start
+    let load = [1.0e4, -2.0e4, -9.0e6, 3.0e8, 7.0e8, 1.0e6];
+    for (i, x) in load.iter().enumerate() {
+        m.set_real(i as u32, *x, &mut log).unwrap();
+    }
+    init(&mut m, &mut log);
+    run(&mut m, &mut log, 0.0, 100.0, 0.1);
+    for (i, y) in outputs(&m).iter().enumerate() {
+        assert!(y.abs() < 1e-9, "output {i} = {y}");
+    }
+    let trim_z = m.get_real(vr(&m, "trim.applied.force.z"));
+    assert_eq!(trim_z, load[2]);
+}
+
+#[test]
+fn a_load_change_gives_the_static_deflection_k_inverse_f() {
+    let (mut m, mut log) = model(0.0);
+    let dp_vr = vr(&m, "roll.extra_damping");
+    // more roll damping to settle faster; the static answer does not depend on it
+    m.set_real(dp_vr, 2.0e10, &mut log).unwrap();
+    init(&mut m, &mut log);
+    run(&mut m, &mut log, 0.0, 1.0, 0.1);
+    // a roll moment of 5e7 N.m and a heave force of -1e6 N appear after the trim was taken
+    m.set_real(3, 5.0e7, &mut log).unwrap();
+    m.set_real(2, -1.0e6, &mut log).unwrap();
+    run(&mut m, &mut log, 1.0, 1500.0, 0.1);
+    let hull = Hull::default_hull();
+    let v = LinearVessel::new(&hull, &VesselSettings::from_hull(&hull, 0.65));
+    let k = v.stiffness;
+    let y = outputs(&m);
+    let heave = -1.0e6 / k[(2, 2)];
+    let roll = 5.0e7 / k[(3, 3)];
+    assert!((y[2] / heave - 1.0).abs() < 0.01, "heave {} vs {heave}", y[2]);
+    assert!((y[3] / roll - 1.0).abs() < 0.01, "roll {} vs {roll}", y[3]);
+}
+
+#[test]
+fn one_way_mode_ignores_the_inputs() {
+    let (mut m, mut log) = model(0.0);
+    let en = vr(&m, "external_load.enabled");
+    m.set_boolean(en, false, &mut log).unwrap();
+    init(&mut m, &mut log);
+    run(&mut m, &mut log, 0.0, 1.0, 0.1);
+    m.set_real(3, 5.0e8, &mut log).unwrap();
+    run(&mut m, &mut log, 1.0, 30.0, 0.1);
+    assert!(outputs(&m).iter().all(|y| *y == 0.0));
+}
+
+#[test]
+fn fmu_state_round_trip_reproduces_the_run() {
+    let (mut m, mut log) = model(1.5);
+    init(&mut m, &mut log);
+    run(&mut m, &mut log, 0.0, 50.0, 0.1);
+    let snap = VesselModel::deserialize(&VesselModel::serialize(&m.snapshot())).unwrap();
+    run(&mut m, &mut log, 50.0, 80.0, 0.1);
+    let a = outputs(&m);
+    m.restore(&snap);
+    run(&mut m, &mut log, 50.0, 80.0, 0.1);
+    assert_eq!(a, outputs(&m));
+    assert!(a[2].abs() > 1e-3, "the sea moves the vessel: heave {}", a[2]);
+}
+
+#[test]
+fn communication_step_does_not_change_the_uncoupled_response() {
+    // internal steps are capped by solver.max_step, so 0.01 s and 0.1 s communication steps agree
+    let mut res = Vec::new();
+    for h in [0.01, 0.1] {
+        let (mut m, mut log) = model(1.5);
+        init(&mut m, &mut log);
+        run(&mut m, &mut log, 0.0, 200.0, h);
+        res.push(outputs(&m));
+    }
+    let scale = res[0][2].abs().max(1e-3);
+    assert!((res[0][2] - res[1][2]).abs() < 0.01 * scale, "heave {} vs {}", res[0][2], res[1][2]);
+}
