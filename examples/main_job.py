@@ -90,23 +90,30 @@ def table(rows: list[dict]) -> str:
     """Markdown table like the thesis's Tables 5.1/5.2, with the thesis's row under each case."""
     head = (
         "| vessel | case | heave SDA [m] | roll SDA [deg] | pitch SDA [deg] | crane tip SDA [m] | payload SDA [m] "
-        "| performance [%] | lever SDA [deg] | EF tension mean / std [kN] | EF slack (window) | CTW [kN] | CTW power mean / peak [MW] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "| performance [%] | lever SDA [deg] | EF tension mean / std [kN] | EF slack (window) | hoist mean / std [kN] | CTW [kN] | CTW power mean / peak [MW] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
     for r in rows:
         m = r["metrics"]
+        ef = (
+            f"{m['ef_tension_mean_kn']:.0f} / {m['ef_tension_std_kn']:.0f} | {m['slack_count_window']}"
+            if r["id"] != "no_efhc"
+            else "- | -"
+        )
         lines.append(
             f"| {r['vessel']} | {r['label']} | {fmt(m['heave_sda_m'])} | {fmt(m['roll_sda_deg'])} | {fmt(m['pitch_sda_deg'])} "
-            f"| {fmt(m['crane_tip_sda_m'])} | {fmt(m['payload_sda_m'])} | {100 * m['performance']:.0f} | {fmt(m['lever_sda_deg'], 1)} "
-            f"| {m['ef_tension_mean_kn']:.0f} / {m['ef_tension_std_kn']:.0f} | {m['slack_count_window']} "
-            f"| {m['ctw_tension_mean_kn']:.0f} | {m['ctw_power_mean_abs_mw']:.2f} / {m['ctw_power_peak_mw']:.2f} |"
+            f"| {fmt(m['crane_tip_sda_m'])} | {fmt(m['payload_sda_m'])} | {int(round(100 * m['performance']))} | {fmt(m['lever_sda_deg'], 1)} "
+            f"| {ef} "
+            f"| {m['hoist_tension_mean_kn']:.0f} / {m['hoist_tension_std_kn']:.0f} | {m['ctw_tension_mean_kn']:.0f} | {m['ctw_power_mean_abs_mw']:.2f} / {m['ctw_power_peak_mw']:.2f} |"
         )
         th = THESIS_ROWS.get(r["id"])
         if th is not None and r is rows[[x["id"] for x in rows].index(r["id"])]:
             src, h, ro, p, tip, pay, perf = th
+            th_hoist = "1183 / 13 (T9)" if r["id"] == "r6_stbd" else "-"
+            th_power = "0.3 / 2.1 (T10)" if r["id"] == "tuned_cl" else "-"
             lines.append(
-                f"| thesis | {src} | {fmt(h)} | {fmt(ro)} | {fmt(p)} | {fmt(tip)} | {fmt(pay)} | {fmt(None if perf is None else 100 * perf, 0)} | - | - | - | - | - |"
+                f"| thesis | {src} | {fmt(h)} | {fmt(ro)} | {fmt(p)} | {fmt(tip)} | {fmt(pay)} | {fmt(None if perf is None else 100 * perf, 0)} | - | - | - | {th_hoist} | - | {th_power} |"
             )
     return head + "\n".join(lines) + "\n"
 
@@ -134,7 +141,7 @@ def main(argv=None) -> int:
     rows, runs_first = [], {}
     t_all = time.perf_counter()
     n_runs = len(vessels) * len(todo)
-    bar = tqdm(total=n_runs * args.duration, unit="sim-s", unit_scale=True, desc="main job", file=sys.stderr, dynamic_ncols=True)
+    bar = tqdm(total=n_runs * args.duration, unit="sim-s", unit_scale=True, desc="main job", file=sys.stderr, dynamic_ncols=True, mininterval=1.0)
     done_time = 0.0
     syn_first = None
     for vessel in vessels:
@@ -177,6 +184,8 @@ def main(argv=None) -> int:
         f"with heave/roll/pitch gains {', '.join(f'{k} {v:.3g}' for k, v in rows[0]['gains'].items() if v != 1.0)} "
         f"to match Table 5.1; 'hull': box-hull RAOs as they are. One-way coupled (the mechanism does not move the vessel).\n"
         + "".join(f"Note: {n}\n" for n in notes)
+        + "EF-wire columns are left out for the locked lever: its EF wire still hangs from the fixed lever and only "
+        "loads the (one-way coupled) vessel.\n"
         + f"Wall time {wall:.1f} s for {n_runs} runs.\n\n"
     )
     print()

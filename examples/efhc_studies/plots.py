@@ -73,11 +73,14 @@ def response_spectra(runs: dict, path, t_start: float, wave=None) -> Path:
         for name, style in (("crane_tip.position.z", "--"), ("payload.position.z", "-")):
             if name.startswith("crane") and drawn_tip:
                 continue
-            f, p = welch(res[name][w] - res[name][w].mean(), fs=1.0 / dt, nperseg=4096)
+            x = res[name][w] - res[name][w].mean()
+            f, p = welch(x, fs=1.0 / dt, nperseg=min(8192, max(256, x.size // 4)))
             om, s = 2 * np.pi * f, p / (2 * np.pi)
             keep = om <= 1.5
-            what = "crane tip" if name.startswith("crane") else f"payload, {label}"
-            ax.plot(om[keep], s[keep], style, lw=1.2, label=what)
+            if name.startswith("crane"):
+                ax.plot(om[keep], s[keep], "k--", lw=1.4, zorder=5, label="crane tip (all cases)")
+            else:
+                ax.plot(om[keep], s[keep], style, lw=1.2, label=f"payload, {label}")
         drawn_tip = True
     ax.set_xlabel("wave frequency omega [rad/s]")
     ax.set_ylabel("response spectral density [m^2 s/rad]")
@@ -97,18 +100,21 @@ def response_spectra(runs: dict, path, t_start: float, wave=None) -> Path:
 
 
 def tensions(runs: dict, path, t0: float, length: float = 300.0) -> Path:
-    """EF-wire and CTW tension [kN] over a window, EFHC cases (cf. Figures 5.2 and 5.3)."""
-    fig, axes = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True)
+    """EF-wire, hoist-wire and CTW tension [kN] over a window, EFHC cases (cf. Figures 5.2 and 5.3)."""
+    fig, axes = plt.subplots(3, 1, figsize=(10, 8.5), sharex=True)
     for label, res in runs.items():
         w = _window(res, t0, length)
         axes[0].plot(res["time"][w], res["ef_wire.tension"][w] / 1e3, lw=1.0, label=label)
-        axes[1].plot(res["time"][w], res["ctw.tension"][w] / 1e3, lw=1.0, label=label)
+        axes[1].plot(res["time"][w], res["hoist_wire.tension"][w] / 1e3, lw=1.0, label=label)
+        axes[2].plot(res["time"][w], res["ctw.tension"][w] / 1e3, lw=1.0, label=label)
     axes[0].set_ylabel("EF-wire tension [kN]")
-    axes[1].set_ylabel("CTW tension [kN]")
-    axes[1].set_xlabel("time [s]")
+    axes[1].set_ylabel("hoist tension [kN]")
+    axes[2].set_ylabel("CTW tension [kN]")
+    axes[2].set_xlabel("time [s]")
     axes[0].legend(fontsize=8, loc="upper right")
     axes[0].set_title("Earth-fixed wire tension at the seabed anchor (cf. thesis Figure 5.2)")
-    axes[1].set_title("Constant-tension winch line tension", fontsize=10)
+    axes[1].set_title("Hoist-wire tension at the dead end (cf. thesis Figure 5.3)", fontsize=10)
+    axes[2].set_title("Constant-tension winch line tension", fontsize=10)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -154,7 +160,7 @@ def study(df: pd.DataFrame, name: str, path) -> Path:
         a1.set_xlabel(xlabel)
         _, osc, _, _ = _agg(df, "ef_oscillations")
         for xi, mi, oi in zip(x, m, osc):
-            a1.annotate(f"{mi:.0f} / {oi:.0f} osc.", (xi, mi), ha="center", va="bottom", fontsize=8)
+            a1.annotate(f"{mi:.0f} slack / {oi:.0f} osc.", (xi, mi), ha="center", va="bottom", fontsize=8)
         a1.set_title("EF-wire slack against CTW tension (thesis: 1 in ~840 osc. at 932 kN)", fontsize=9)
         x2, mn, _, _ = _agg(df, "ef_tension_min_kn")
         _, me, _, _ = _agg(df, "ef_tension_mean_kn")
@@ -184,9 +190,13 @@ def study(df: pd.DataFrame, name: str, path) -> Path:
             a2b.plot(x, m, "k^--", label="EF tension std")
             a2b.set_ylabel("EF-wire tension std [kN]")
             a2b.grid(False)
-            a2b.legend(loc="lower right", fontsize=8)
+            a2b.legend(loc="upper center", fontsize=8)
         a1.legend(fontsize=8)
         _sda_panel(a2, df, xlabel)
+        if name == "ratio":
+            a2.plot([4.25], [reference.T4["payload_m"]], "r*", ms=11, label="thesis payload, ratio 4.25 (T4)")
+            a2.plot([6.0], [reference.T3["payload_m"]], "rs", label="thesis payload, ratio 6 (T3)")
+            a2.legend(fontsize=8)
         if name == "lever_inertia":
             base = df[np.isclose(df["x"], 1.0)]["payload_sda_m"].mean()
             if np.isfinite(base):
@@ -209,9 +219,12 @@ def _sea_state(df, path, figure):
         sub = sub.sort_values("x")
         _perf_panel(ax, sub, xl)
         axb = ax.twinx()
-        for col, lab, st in (("crane_tip_sda_m", "crane tip SDA", "s--"), ("payload_sda_m", "payload SDA", "^--")):
+        for col, lab, st, colour in (
+            ("crane_tip_sda_m", "crane tip SDA", "s--", "tab:green"),
+            ("payload_sda_m", "payload SDA", "^--", "tab:orange"),
+        ):
             x, m, _, _ = _agg(sub, col)
-            axb.plot(x, m, st, alpha=0.7, label=lab)
+            axb.plot(x, m, st, color=colour, alpha=0.8, label=lab)
         axb.set_ylabel("SDA [m]")
         axb.grid(False)
         axb.legend(loc="lower right", fontsize=8)

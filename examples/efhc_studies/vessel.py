@@ -294,9 +294,12 @@ def synthesise(
     coef = rao * c[None, :]  # [6, n]
     stacked = np.concatenate([coef, 1j * comps.omega * coef, -(comps.omega**2) * coef], axis=0).T  # [n, 18]
     raw = np.empty((t.size, 18))
+    # uniform grid: exp(i w (t_s + k dt)) = exp(i w t_s) exp(i w k dt), the second factor computed once
+    base = np.exp(1j * np.outer(np.arange(min(chunk, t.size)) * dt_s, comps.omega))
     for s in range(0, t.size, chunk):
-        e = np.exp(1j * np.outer(t[s : s + chunk], comps.omega))
-        raw[s : s + chunk] = (e @ stacked).real
+        n = min(chunk, t.size - s)
+        e = base[:n] * np.exp(1j * comps.omega * (s * dt_s))[None, :]
+        raw[s : s + n] = (e @ stacked).real
     x, v, a = raw[:, 0:6], raw[:, 6:12], raw[:, 12:18]
     r, rd, rdd = _ramp(t, ramp_s)
     r, rd, rdd = r[:, None], rd[:, None], rdd[:, None]
