@@ -1,0 +1,118 @@
+"""Two-way coupling of the vessel FMU and the EFHC FMU (examples/coupled/): libcosimpy and the fmpy loop
+agree, two-way differs from one-way when the EF fairlead is offset, a coupled system in calm water stays
+still, and the system structure connects what it should."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples" / "coupled"))
+import coupled  # noqa: E402
+
+VESSEL_SOURCES = ["vessel-fmu/src", "vessel-fmu/Cargo.toml", "data/hull/hydrodynamics.json", "fmu-build/src"]
+
+
+def _newest(paths):
+    t = 0.0
+    for p in paths:
+        p = ROOT / p
+        files = [p] if p.is_file() else [f for f in p.rglob("*") if f.is_file()]
+        t = max([t] + [f.stat().st_mtime for f in files])
+    return t
+
+
+@pytest.fixture(scope="session")
+def vessel_fmu(fmu_path) -> Path:
+    """target/fmu/vessel.fmu, rebuilt when missing or older than its sources (efhc.fmu via fmu_path)."""
+    f = coupled.VESSEL_FMU
+    if not f.is_file() or f.stat().st_mtime < _newest(VESSEL_SOURCES):
+        proc = subprocess.run(["cargo", "run", "--release", "-p", "fmu-build", "--", "--model", "vessel"], cwd=ROOT,
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if proc.returncode != 0:
+            pytest.fail(f"building the vessel FMU failed:\n{proc.stdout[-3000:]}", pytrace=False)
+    assert f.is_file()
+    return f
+
+
+def test_vessel_fmu_validates_and_its_outputs_are_the_efhc_inputs(vessel_fmu, model_description):
+    from fmpy import read_model_description
+    from fmpy.validation import validate_fmu
+
+    assert validate_fmu(str(vessel_fmu)) == []
+    md = read_model_description(str(vessel_fmu))
+    vessel_out = {v.name for v in md.modelVariables if v.causality == "output"}
+    efhc_in = {v.name for v in model_description.modelVariables if v.causality == "input"}
+    assert set(coupled.MOTION) == efhc_in
+    assert set(coupled.MOTION) <= vessel_out
+    units_v = {v.name: v.unit for v in md.modelVariables}
+    units_e = {v.name: v.unit for v in model_description.modelVariables}
+    for name in coupled.MOTION:
+        assert units_v[name] == units_e[name], name
+    for a, b in coupled.LOADS:
+        assert units_e[a] == units_v[b], (a, b)
+
+
+def test_system_structure_connects_motion_and_loads_both_ways(vessel_fmu, model_description):
+    ns = {"o": "http://opensimulationplatform.com/MSMI/OSPSystemStructure"}
+    root = ET.parse(coupled.SYSTEM).getroot()
+    pairs = set()
+    for c in root.iterfind(".//o:VariableConnection", ns):
+        (s1, n1), (s2, n2) = [(v.get("simulator"), v.get("name")) for v in c.iterfind("o:Variable", ns)]
+        pairs.add((s1, n1, s2, n2))
+    want = {("vessel", m, "efhc", m) for m in coupled.MOTION} | {("efhc", a, "vessel", b) for a, b in coupled.LOADS}
+    assert pairs == want
+    for sim in root.iterfind(".//o:Simulator", ns):
+        assert (coupled.SYSTEM.parent / sim.get("source")).resolve() in (vessel_fmu.resolve(), coupled.EFHC_FMU.resolve())
+
+
+@pytest.mark.cosim
+def test_libcosim_and_fmpy_loop_give_the_same_coupled_run(vessel_fmu):
+    case = coupled.Case(duration=120.0, step=0.1, fairlead_y=-22.1, two_way=True, stats_start=0.0)
+    a = coupled.run_libcosim(case)
+    b = coupled.run_fmpy(case)
+    np.testing.assert_allclose(a["time"], b["time"], rtol=0, atol=1e-9)
+    for _, name in coupled.DEFAULT_RECORD:
+        scale = max(np.std(a[name]), 1e-12)
+        # both masters are Jacobi schemes on the same FMUs: identical up to rounding
+        assert np.max(np.abs(a[name] - b[name])) <= 1e-9 * scale + 1e-12, name
+
+
+@pytest.mark.cosim
+def test_two_way_roll_appears_only_with_an_offset_fairlead_and_only_two_way(vessel_fmu):
+    dur, t0 = 200.0, 60.0
+    runs = {
+        (y, tw): coupled.summary(coupled.run_libcosim(coupled.Case(duration=dur, fairlead_y=y, two_way=tw, stats_start=t0)), t0)
+        for y, tw in ((-22.1, True), (-22.1, False), (0.0, True))
+    }
+    star2, star1, centre2 = runs[(-22.1, True)], runs[(-22.1, False)], runs[(0.0, True)]
+    # head seas on a port-starboard symmetric hull: no roll excitation; one-way -> no roll at all
+    assert star1["roll_sda_deg"] < 1e-9
+    # two-way: the EF wire's tension changes at 22.1 m off the centreline roll the vessel
+    assert star2["roll_sda_deg"] > 0.05
+    assert centre2["roll_sda_deg"] < 0.2 * star2["roll_sda_deg"]
+    # and the vessel reacts: heave and pitch differ from the one-way run
+    assert abs(star2["pitch_sda_deg"] / star1["pitch_sda_deg"] - 1.0) > 0.01
+
+
+@pytest.mark.cosim
+def test_coupled_system_in_calm_water_stays_still(vessel_fmu):
+    case = coupled.Case(duration=60.0, step=0.1, hs=0.0, fairlead_y=-22.1, two_way=True, stats_start=0.0)
+    rec = coupled.DEFAULT_RECORD + [("vessel", f"trim.applied.{g}.{c}") for g in ("force", "moment") for c in "xyz"]
+    res = coupled.run_libcosim(case, record=rec)
+    assert np.max(np.abs(res["vessel.position.z"])) < 1e-6
+    assert np.max(np.abs(res["vessel.orientation.roll"])) < 1e-8
+    assert np.max(np.abs(res["vessel.orientation.pitch"])) < 1e-8
+    assert np.ptp(res["payload.position.z"]) < 1e-6
+    # the trim the vessel took at the first step is the mechanism's static load: the payload's weight
+    # and the EF-wire pull push the vessel down (force z < 0), and the load has not changed since
+    fz = res["trim.applied.force.z"][-1]
+    assert fz < 0
+    np.testing.assert_allclose(res["vessel_load.force.z"], fz, rtol=1e-9)
+    np.testing.assert_allclose(res["vessel_load.moment.x"], res["trim.applied.moment.x"][-1], rtol=1e-9, atol=1.0)
