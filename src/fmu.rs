@@ -5,9 +5,10 @@
 
 use crate::fmi2::logger::Logger;
 use crate::fmi2::model::{Capabilities, DefaultExperiment, FmuModel, LogCategory, ModelInfo, StepOutcome};
-use crate::fmi2::variables::{Causality as C, Initial, Start, Variability as V, Variable};
+use crate::fmi2::variables::{standard_units, Causality as C, Initial, Start, Unit, Variability as V, Variable};
 use crate::fmi2::xml::OspGroup;
 use crate::integrator::SolverSettings;
+use crate::losses::{LossEvaluation, LossSettings};
 use crate::mechanism::ModelOptions;
 use crate::rig::{LineRole, Rig, WireRole};
 use crate::simulation::{EvolvingState, Observation, Simulation, SimulationConfig};
@@ -69,6 +70,8 @@ enum Output {
     PayloadSda,
     TipSda,
     Performance,
+    LossesForce,
+    LossesEnergy,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -93,6 +96,14 @@ enum Param {
     RatesFromPose,
     MaxStep,
     RhoInf,
+    LossesEnabled,
+    LossesEvaluation,
+    LossesFactor,
+    LossesC0,
+    LossesC1,
+    LossesMuBearing,
+    LossesQSeal,
+    LossesBeta,
 }
 
 const INPUT_NAMES: [&str; 18] = [
@@ -169,6 +180,22 @@ pub struct Params {
     pub max_step: f64,
     /// Integrator spectral radius at infinity.
     pub rho_inf: f64,
+    /// Wire-sheave losses on.
+    pub losses_enabled: bool,
+    /// 0: at the instantaneous tension; 1: once, at the static tension (thesis eq. 4.16).
+    pub losses_evaluation: i32,
+    /// Multiplier on every loss.
+    pub losses_factor: f64,
+    /// Feyrer c0, N/mm^2 (every wire with losses).
+    pub losses_c0: f64,
+    /// Feyrer c1.
+    pub losses_c1: f64,
+    /// Bearing friction coefficient.
+    pub losses_mu_bearing: f64,
+    /// Seal friction, N/mm.
+    pub losses_q_seal: f64,
+    /// Smoothing slope, s/m.
+    pub losses_beta: f64,
 }
 
 impl Params {
@@ -187,6 +214,8 @@ impl Params {
             .map(|p| p[1])
             .unwrap_or(0.0);
         let solver = SolverSettings::default();
+        let losses = LossSettings::default();
+        let feyrer = rig.wires.iter().find_map(|w| w.feyrer.clone());
         let mut p = Params {
             l_a: att("A"),
             l_b: att("B"),
@@ -208,6 +237,14 @@ impl Params {
             rates_from_pose: false,
             max_step: solver.max_step,
             rho_inf: solver.rho_inf,
+            losses_enabled: losses.enabled && feyrer.is_some(),
+            losses_evaluation: 0,
+            losses_factor: losses.factor,
+            losses_c0: feyrer.as_ref().map(|f| f.c0).unwrap_or(0.0),
+            losses_c1: feyrer.as_ref().map(|f| f.c1).unwrap_or(0.0),
+            losses_mu_bearing: feyrer.as_ref().map(|f| f.mu_bearing).unwrap_or(0.0),
+            losses_q_seal: feyrer.as_ref().map(|f| f.q_seal).unwrap_or(0.0),
+            losses_beta: losses.beta_s_per_m,
         };
         // the default CTW tension is the statics' answer for the default parameters
         if let Ok(r) = p.apply(rig) {
@@ -297,6 +334,26 @@ impl Params {
                 r.lines[i].tension = None;
             }
         }
+        check("losses.factor", self.losses_factor, false)?;
+        check("losses.beta", self.losses_beta, true)?;
+        if self.losses_evaluation != 0 && self.losses_evaluation != 1 {
+            return Err(format!(
+                "losses.evaluation = {} is not allowed: 0 (instantaneous tension) or 1 (static tension)",
+                self.losses_evaluation
+            ));
+        }
+        check("losses.c0", self.losses_c0, false)?;
+        check("losses.c1", self.losses_c1, false)?;
+        check("losses.mu_bearing", self.losses_mu_bearing, false)?;
+        check("losses.q_seal", self.losses_q_seal, false)?;
+        for w in r.wires.iter_mut() {
+            if let Some(f) = w.feyrer.as_mut() {
+                f.c0 = self.losses_c0;
+                f.c1 = self.losses_c1;
+                f.mu_bearing = self.losses_mu_bearing;
+                f.q_seal = self.losses_q_seal;
+            }
+        }
         if !(self.max_step > 0.0 && self.max_step.is_finite()) {
             return Err(format!("solver.max_step = {} must be positive", self.max_step));
         }
@@ -314,6 +371,17 @@ impl Params {
             engaged: self.engaged,
             stats_start_time: self.stats_start_time,
             rates_from_pose: self.rates_from_pose,
+            losses: LossSettings {
+                enabled: self.losses_enabled,
+                evaluation: if self.losses_evaluation == 1 {
+                    LossEvaluation::StaticTension
+                } else {
+                    LossEvaluation::Instantaneous
+                },
+                factor: self.losses_factor,
+                beta_s_per_m: self.losses_beta,
+            },
+            energy_audit: false,
         }
     }
 }
@@ -403,6 +471,13 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
             "running significant double amplitude of the crane tip's vertical motion",
         ),
         ("stats.performance", Output::Performance, "1", "1 - payload_sda / crane_tip_sda (thesis eq. 5.1)"),
+        (
+            "losses.force",
+            Output::LossesForce,
+            "N",
+            "total wire-sheave loss force on the hoist wire now: the sum of its sheaves' losses, each signed by the direction the wire runs",
+        ),
+        ("losses.energy", Output::LossesEnergy, "J", "energy dissipated by all wire-sheave losses since initialisation"),
     ];
     for (vr, (name, o, unit, desc)) in (100u32..).zip(outs) {
         vars.push(real(name, vr, C::Output, V::Continuous, unit, desc));
@@ -476,6 +551,26 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
         ),
         (fixed("solver.max_step", 214, p.max_step, "s", "longest internal integration step"), Param::MaxStep),
         (fixed("solver.rho_inf", 215, p.rho_inf, "1", "generalised-alpha spectral radius at infinity (1: no numerical damping)"), Param::RhoInf),
+        (
+            Variable::boolean("losses.enabled", 4, C::Parameter, V::Fixed)
+                .with_initial(Initial::Exact)
+                .with_start(Start::Boolean(p.losses_enabled))
+                .with_description("wire-sheave losses (Feyrer: bending, bearing, seal) on every sheave of the hoist and earth-fixed wires"),
+            Param::LossesEnabled,
+        ),
+        (
+            Variable::integer("losses.evaluation", 2, C::Parameter, V::Fixed)
+                .with_initial(Initial::Exact)
+                .with_start(Start::Integer(0))
+                .with_description("0: loss at the instantaneous wire tension; 1: constant loss at the static tension (thesis eq. 4.16)"),
+            Param::LossesEvaluation,
+        ),
+        (fixed("losses.factor", 216, p.losses_factor, "1", "multiplier on every wire-sheave loss (the thesis's loss study varies it)"), Param::LossesFactor),
+        (fixed("losses.c0", 217, p.losses_c0, "N/mm2", "Feyrer bending-loss constant c0"), Param::LossesC0),
+        (fixed("losses.c1", 218, p.losses_c1, "1", "Feyrer bending-loss tension factor c1"), Param::LossesC1),
+        (fixed("losses.mu_bearing", 219, p.losses_mu_bearing, "1", "sheave bearing friction coefficient"), Param::LossesMuBearing),
+        (fixed("losses.q_seal", 220, p.losses_q_seal, "N/mm", "sheave seal friction per unit length"), Param::LossesQSeal),
+        (fixed("losses.beta", 221, p.losses_beta, "s/m", "slope of the smoothed sign tanh(beta v / 2) of the losses"), Param::LossesBeta),
     ];
     for (v, s) in params {
         vars.push(v);
@@ -627,6 +722,8 @@ impl EfhcModel {
             Output::PayloadSda => b.payload_sda,
             Output::TipSda => b.tip_sda,
             Output::Performance => b.performance,
+            Output::LossesForce => b.losses_force_n,
+            Output::LossesEnergy => b.losses_energy_j,
         }
     }
 
@@ -649,6 +746,12 @@ impl EfhcModel {
             Param::StatsStart => q.stats_start_time,
             Param::MaxStep => q.max_step,
             Param::RhoInf => q.rho_inf,
+            Param::LossesFactor => q.losses_factor,
+            Param::LossesC0 => q.losses_c0,
+            Param::LossesC1 => q.losses_c1,
+            Param::LossesMuBearing => q.losses_mu_bearing,
+            Param::LossesQSeal => q.losses_q_seal,
+            Param::LossesBeta => q.losses_beta,
             _ => f64::NAN,
         }
     }
@@ -693,6 +796,15 @@ impl FmuModel for EfhcModel {
         &self.vars
     }
 
+    fn units(&self) -> Vec<Unit> {
+        let mut u = standard_units();
+        //                                  kg  m   s  A  K mol cd rad
+        u.push(Unit::si("N/mm2", [1, -1, -2, 0, 0, 0, 0, 0]).with_factor(1e6));
+        u.push(Unit::si("N/mm", [1, 0, -2, 0, 0, 0, 0, 0]).with_factor(1e3));
+        u.push(Unit::si("s/m", [0, -1, 1, 0, 0, 0, 0, 0]));
+        u
+    }
+
     fn osp_groups(&self) -> Vec<OspGroup> {
         vec![
             OspGroup::linear_displacement("vessel_position", &INPUT_NAMES[0..3]),
@@ -724,6 +836,7 @@ impl FmuModel for EfhcModel {
         match self.slot(vr, crate::fmi2::variables::VarType::Integer) {
             Slot::Out(Output::EfSlackCount) => self.obs.ef_slack_count.min(i32::MAX as u64) as i32,
             Slot::Par(Param::CtwMode) => self.params.ctw_mode,
+            Slot::Par(Param::LossesEvaluation) => self.params.losses_evaluation,
             s => unreachable!("integer slot {s:?}"),
         }
     }
@@ -734,6 +847,7 @@ impl FmuModel for EfhcModel {
             Slot::Par(Param::SheaveDofs) => self.params.sheave_dofs,
             Slot::Par(Param::Engaged) => self.params.engaged,
             Slot::Par(Param::RatesFromPose) => self.params.rates_from_pose,
+            Slot::Par(Param::LossesEnabled) => self.params.losses_enabled,
             s => unreachable!("boolean slot {s:?}"),
         }
     }
@@ -765,6 +879,12 @@ impl FmuModel for EfhcModel {
                     Param::StatsStart => next.stats_start_time = value,
                     Param::MaxStep => next.max_step = value,
                     Param::RhoInf => next.rho_inf = value,
+                    Param::LossesFactor => next.losses_factor = value,
+                    Param::LossesC0 => next.losses_c0 = value,
+                    Param::LossesC1 => next.losses_c1 = value,
+                    Param::LossesMuBearing => next.losses_mu_bearing = value,
+                    Param::LossesQSeal => next.losses_q_seal = value,
+                    Param::LossesBeta => next.losses_beta = value,
                     _ => unreachable!("real parameter"),
                 }
                 // validate against the rig with the other parameters as they are
@@ -800,6 +920,13 @@ impl FmuModel for EfhcModel {
             Slot::Par(Param::CtwMode) => {
                 Err(format!("ctw.tension_mode = {value} refused: 0 (calculated) or 1 (fixed)"))
             }
+            Slot::Par(Param::LossesEvaluation) if value == 0 || value == 1 => {
+                self.params.losses_evaluation = value;
+                Ok(())
+            }
+            Slot::Par(Param::LossesEvaluation) => Err(format!(
+                "losses.evaluation = {value} refused: 0 (instantaneous tension) or 1 (static tension, thesis eq. 4.16)"
+            )),
             _ => Err(format!(
                 "{} is an output and cannot be set",
                 self.name_of(vr, crate::fmi2::variables::VarType::Integer)
@@ -811,6 +938,7 @@ impl FmuModel for EfhcModel {
         match self.slot(vr, crate::fmi2::variables::VarType::Boolean) {
             Slot::Par(Param::SheaveDofs) => self.params.sheave_dofs = value,
             Slot::Par(Param::RatesFromPose) => self.params.rates_from_pose = value,
+            Slot::Par(Param::LossesEnabled) => self.params.losses_enabled = value,
             Slot::Par(Param::Engaged) => {
                 self.params.engaged = value;
                 if let Some(sim) = self.sim.as_mut() {

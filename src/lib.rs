@@ -11,6 +11,7 @@ pub mod fmu;
 pub mod integrator;
 pub mod linalg;
 pub mod linear;
+pub mod losses;
 pub mod mechanism;
 pub mod rig;
 pub mod sea;

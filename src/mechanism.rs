@@ -14,6 +14,7 @@
 //! angular acceleration about the hinge axis, and the gyroscopic term of a slender beam).
 
 use crate::linalg::DenseLu;
+use crate::losses::{smoothed_sign, FeyrerSheave, LossEvaluation, LossSettings};
 use crate::rig::{Body, LineRole, PointRef, Rig, RigError, WireRole};
 use crate::vessel::{VesselFrame, VesselMotion};
 use crate::wire::{span_tension, strain_energy_j, unstretched_length_m};
@@ -164,6 +165,29 @@ struct LeverModel {
     cog: f64,
 }
 
+/// The wire-sheave loss of one sheave and where it acts.
+#[derive(Debug, Clone)]
+pub struct SheaveLoss {
+    /// Rig point index of the sheave.
+    pub point: usize,
+    /// Rig wire index.
+    pub wire: usize,
+    /// Feyrer's coefficients for this sheave and wire.
+    pub feyrer: FeyrerSheave,
+    /// Deflection (wrap) angle of the wire over the sheave, rad.
+    pub deflection_rad: f64,
+    /// The run dof whose speed is the wire's speed over the sheave: the sheave itself, or the equivalent block
+    /// the (massless) sheave is lumped on.
+    pub dof: usize,
+    /// Run ratio: 1 for a rotating sheave, `alpha_i` (thesis eq. 4.10) for a sheave lumped on a block.
+    pub alpha: f64,
+    /// The spans whose tensions make the tension at the sheave, with their weights (two sides: 0.5 each).
+    spans: [(usize, f64); 2],
+    n_spans: usize,
+    /// Loss at the static tension (thesis eq. 4.16), N; set by the statics.
+    pub static_loss_n: f64,
+}
+
 /// Run ratios of the sheaves of a wire relative to its equivalent-inertia block (thesis eq. 4.10).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BlockDerivation {
@@ -192,12 +216,21 @@ pub struct Workspace {
     pub span_elongation: Vec<f64>,
     /// Elongation rate of each span at the last evaluation, m/s.
     pub span_rate: Vec<f64>,
-    /// Tension of each line (constant), N.
+    /// Length of each constant-tension line, m.
     pub line_length: Vec<f64>,
+    span_grad: Vec<Grad>,
+    /// Per span: d(tension)/d(elongation) and d(tension)/d(rate) (zero when slack).
+    span_slope: Vec<(f64, f64)>,
+    /// Per rig wire: sum of the sheaves' signed loss forces at the last evaluation, N.
+    pub loss_force_n: Vec<f64>,
+    /// Power dissipated by the wire-sheave losses at the last evaluation, W.
+    pub loss_power_w: f64,
+    /// Power dissipated by the wires' damping at the last evaluation, W.
+    pub damping_power_w: f64,
 }
 
 /// A sparse gradient with at most four entries.
-#[derive(Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default)]
 struct Grad {
     idx: [usize; 4],
     val: [f64; 4],
@@ -255,6 +288,10 @@ pub struct Mechanism {
     /// Static wire tensions from the last statics solution, N (per rig wire).
     pub static_tensions: Vec<f64>,
     design_angle: f64,
+    /// The wire-sheave losses, one per sheave of a wire with Feyrer coefficients.
+    pub sheave_losses: Vec<SheaveLoss>,
+    /// How the losses are evaluated (on, off, factor, smoothing).
+    pub loss_settings: LossSettings,
 }
 
 /// The solution of the initial equilibrium.
@@ -570,6 +607,7 @@ impl Mechanism {
                 tension_n: l.tension.unwrap_or(0.0),
             })
             .collect();
+        let sheave_losses = Mechanism::build_losses(rig, &points, lever.as_ref(), design_angle, &spans, &runs, blocks)?;
         let n_points = points.len();
         Ok(Mechanism {
             rig: rig.clone(),
@@ -591,7 +629,135 @@ impl Mechanism {
             blocks: blocks.to_vec(),
             static_tensions: vec![0.0; rig.wires.len()],
             design_angle,
+            sheave_losses,
+            // off until a simulation sets them: the structure (and the block derivation) is loss-free
+            loss_settings: LossSettings { enabled: false, ..LossSettings::default() },
         })
+    }
+
+    /// One [`SheaveLoss`] per interior sheave of every wire with Feyrer coefficients. The deflection angle is
+    /// the rig's `wrap_deg` where given, else the geometric angle at the design pose. A rotating sheave carries
+    /// its own loss; a massless sheave on a wire with an equivalent block is lumped on the block with its run
+    /// ratio (thesis eq. 4.16).
+    #[allow(clippy::too_many_arguments)]
+    fn build_losses(
+        rig: &Rig,
+        points: &[PointKind],
+        lever: Option<&LeverModel>,
+        design_angle: f64,
+        spans: &[Span],
+        runs: &[RunNode],
+        blocks: &[BlockDerivation],
+    ) -> Result<Vec<SheaveLoss>, MechanismError> {
+        let np = rig.points.len();
+        let idx_of = |id: &str| -> usize {
+            match rig.resolve(id).expect("validated") {
+                PointRef::Declared(i) => i,
+                PointRef::LeverAttachment(j) => np + j,
+            }
+        };
+        let mut out = Vec::new();
+        for (wi, w) in rig.wires.iter().enumerate() {
+            let Some(fe) = &w.feyrer else { continue };
+            let refs: Vec<usize> = w.path.iter().map(|id| idx_of(id)).collect();
+            for j in 1..refs.len() - 1 {
+                let pi = refs[j];
+                let sh = rig.points[pi].sheave.as_ref().expect("validated: interior points are sheaves");
+                let field = format!("points[{pi}] (`{}`).sheave.wrap_deg", rig.points[pi].id);
+                let deflection_rad = match sh.wrap_deg {
+                    Some(d) => d.to_radians(),
+                    None => {
+                        let pos = |i: usize| Mechanism::design_position(points, rig, i, lever, design_angle);
+                        match (pos(refs[j - 1]), pos(pi), pos(refs[j + 1])) {
+                            (Some(a), Some(p), Some(b)) if (a - p).norm() > 0.0 && (b - p).norm() > 0.0 => {
+                                let cos = ((a - p).normalize().dot(&(b - p).normalize())).clamp(-1.0, 1.0);
+                                std::f64::consts::PI - cos.acos()
+                            }
+                            _ => {
+                                return Err(RigError {
+                                    field,
+                                    message: "the wire's deflection over this sheave cannot be computed from the geometry (a neighbouring point has no position): give wrap_deg".into(),
+                                }
+                                .into())
+                            }
+                        }
+                    }
+                };
+                let feyrer = FeyrerSheave::new(w.diameter, sh.outer_radius, sh.inner_radius, deflection_rad, fe);
+                let own = runs.iter().find(|r| r.kind == RunKind::Sheave(pi));
+                let (dof, alpha, sides) = if let Some(r) = own {
+                    let before = spans.iter().position(|s| s.down == Some(r.dof)).expect("a run node ends a span");
+                    let after = spans.iter().position(|s| s.up == Some(r.dof)).expect("a run node starts a span");
+                    (r.dof, 1.0, [(before, 0.5), (after, 0.5)])
+                } else if let Some(block) = runs.iter().find(|r| r.kind == RunKind::Block(wi)) {
+                    let alpha = blocks
+                        .iter()
+                        .find(|b| b.wire == wi)
+                        .and_then(|b| b.sheaves.iter().find(|s| s.0 == pi))
+                        .map(|s| s.1)
+                        .unwrap_or(0.0);
+                    // the span covering both segments that meet at this sheave (path index j)
+                    let span = spans
+                        .iter()
+                        .position(|s| s.wire == wi && s.segment_range.0 <= j && s.segment_range.1 > j)
+                        .expect("every interior point lies inside a span");
+                    (block.dof, alpha, [(span, 1.0), (span, 0.0)])
+                } else {
+                    return Err(RigError {
+                        field: format!("points[{pi}] (`{}`).sheave.mass", rig.points[pi].id),
+                        message: format!(
+                            "wire `{}` has Feyrer losses but this sheave neither rotates (mass 0) nor is lumped on an equivalent block: give it a mass",
+                            w.id
+                        ),
+                    }
+                    .into());
+                };
+                out.push(SheaveLoss {
+                    point: pi,
+                    wire: wi,
+                    feyrer,
+                    deflection_rad,
+                    dof,
+                    alpha,
+                    spans: sides,
+                    n_spans: if sides[1].1 == 0.0 { 1 } else { 2 },
+                    static_loss_n: 0.0,
+                });
+            }
+        }
+        Ok(out)
+    }
+
+    /// Global position of a point at the design pose (vessel at the origin, level); `None` for points without a
+    /// position.
+    fn design_position(
+        points: &[PointKind],
+        rig: &Rig,
+        i: usize,
+        lever: Option<&LeverModel>,
+        design_angle: f64,
+    ) -> Option<Vector3<f64>> {
+        let vessel_point = |j: usize| match points[j] {
+            PointKind::Vessel(r) => Some(r),
+            _ => None,
+        };
+        match points[i] {
+            PointKind::Vessel(r) => Some(r),
+            PointKind::Lever(d) => {
+                let lv = lever?;
+                Some(lv.hinge + (lv.dir0 * design_angle.cos() + lv.normal0 * design_angle.sin()) * d)
+            }
+            PointKind::Payload => {
+                let p = rig.payload.as_ref()?;
+                let tip = match rig.resolve(&p.follows) {
+                    Some(PointRef::Declared(j)) => vessel_point(j)?,
+                    _ => return None,
+                };
+                Some(tip - Vector3::new(0.0, 0.0, p.hang))
+            }
+            PointKind::Seabed(j) => vessel_point(j).map(|r| Vector3::new(r.x, r.y, -rig.water_depth)),
+            PointKind::Virtual => None,
+        }
     }
 
     /// Geometric length of a segment at the design pose (vessel at the origin, level), for lumping wire mass.
@@ -602,34 +768,8 @@ impl Mechanism {
         lever: Option<&LeverModel>,
         design_angle: f64,
     ) -> f64 {
-        let pos = |i: usize| -> Vector3<f64> {
-            match points[i] {
-                PointKind::Vessel(r) => r,
-                PointKind::Lever(d) => {
-                    let lv = lever.expect("lever");
-                    lv.hinge + (lv.dir0 * design_angle.cos() + lv.normal0 * design_angle.sin()) * d
-                }
-                PointKind::Payload => {
-                    let p = rig.payload.as_ref().expect("payload");
-                    let tip = match rig.resolve(&p.follows) {
-                        Some(PointRef::Declared(j)) => match points[j] {
-                            PointKind::Vessel(r) => r,
-                            _ => Vector3::zeros(),
-                        },
-                        _ => Vector3::zeros(),
-                    };
-                    tip - Vector3::new(0.0, 0.0, p.hang)
-                }
-                PointKind::Seabed(j) => {
-                    let r = match points[j] {
-                        PointKind::Vessel(r) => r,
-                        _ => Vector3::zeros(),
-                    };
-                    Vector3::new(r.x, r.y, -rig.water_depth)
-                }
-                PointKind::Virtual => Vector3::zeros(),
-            }
-        };
+        let pos =
+            |i: usize| Mechanism::design_position(points, rig, i, lever, design_angle).unwrap_or_else(Vector3::zeros);
         (pos(seg.b) - pos(seg.a)).norm()
     }
 
@@ -656,6 +796,11 @@ impl Mechanism {
             span_elongation: vec![0.0; nsp],
             span_rate: vec![0.0; nsp],
             line_length: vec![0.0; self.lines.len()],
+            span_grad: vec![Grad::default(); nsp],
+            span_slope: vec![(0.0, 0.0); nsp],
+            loss_force_n: vec![0.0; self.rig.wires.len()],
+            loss_power_w: 0.0,
+            damping_power_w: 0.0,
         }
     }
 
@@ -754,6 +899,7 @@ impl Mechanism {
             ws.seg_rate[si] = u.dot(&(ws.vel[seg.b] - ws.vel[seg.a]));
         }
         // spans
+        let mut damping_power = 0.0;
         for (spi, sp) in self.spans.iter().enumerate() {
             let mut l = sp.constant_length;
             let mut ld = 0.0;
@@ -789,6 +935,9 @@ impl Mechanism {
             ws.span_elongation[spi] = e;
             ws.span_rate[spi] = ed;
             let t = st.tension_n;
+            ws.span_grad[spi] = g;
+            ws.span_slope[spi] = (st.d_elongation, st.d_rate);
+            damping_power += (t - sp.k * e.max(0.0)) * ed;
             for a in 0..g.n {
                 f[g.idx[a]] -= t * g.val[a];
             }
@@ -808,6 +957,8 @@ impl Mechanism {
                 }
             }
         }
+        ws.damping_power_w = damping_power;
+        self.add_losses(ws, v, f, &mut jac);
         // constant-tension lines: generalised force -F d(length)/dq
         for (li, line) in self.lines.iter().enumerate() {
             let d = ws.pos[line.fairlead] - ws.pos[line.attach];
@@ -841,6 +992,55 @@ impl Mechanism {
         if let Some(d) = self.payload_dof {
             f[d] -= self.payload_mass_kg * self.rig.gravity;
         }
+    }
+
+    /// The wire-sheave losses: on each loss's run dof, `-alpha dS(S) tanh(beta v / 2)` with `S` the tension at
+    /// the sheave (instantaneous) or the static tension, and their Jacobians.
+    fn add_losses(&self, ws: &mut Workspace, v: &[f64], f: &mut [f64], jac: &mut Option<(&mut [f64], &mut [f64])>) {
+        ws.loss_force_n.iter_mut().for_each(|x| *x = 0.0);
+        ws.loss_power_w = 0.0;
+        let st = &self.loss_settings;
+        if !st.enabled || st.factor == 0.0 {
+            return;
+        }
+        let n = self.dofs();
+        for sl in &self.sheave_losses {
+            let speed = v[sl.dof];
+            let (sign, d_sign) = smoothed_sign(st.beta_s_per_m, speed);
+            let scale = st.factor * sl.alpha;
+            let (tension, loss) = match st.evaluation {
+                LossEvaluation::Instantaneous => {
+                    let t: f64 = sl.spans[..sl.n_spans].iter().map(|&(sp, w)| w * ws.span_tension[sp]).sum();
+                    (t, sl.feyrer.loss_n(t))
+                }
+                LossEvaluation::StaticTension => (0.0, sl.static_loss_n),
+            };
+            let force = scale * loss * sign;
+            f[sl.dof] -= force;
+            ws.loss_force_n[sl.wire] += st.factor * loss * sign;
+            ws.loss_power_w += force * speed;
+            if let Some((kk, cc)) = jac.as_mut() {
+                cc[sl.dof * n + sl.dof] += scale * loss * d_sign;
+                if st.evaluation == LossEvaluation::Instantaneous {
+                    let dl = scale * sl.feyrer.d_loss_d_tension(tension) * sign;
+                    if dl != 0.0 {
+                        for &(sp, w) in &sl.spans[..sl.n_spans] {
+                            let g = &ws.span_grad[sp];
+                            let (de, dr) = ws.span_slope[sp];
+                            for a in 0..g.n {
+                                kk[sl.dof * n + g.idx[a]] += dl * w * de * g.val[a];
+                                cc[sl.dof * n + g.idx[a]] += dl * w * dr * g.val[a];
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Loss of each sheave at a given tension of its wire (a `LossParts` per [`SheaveLoss`]), N.
+    pub fn sheave_loss_parts(&self, wire_tension_n: &[f64]) -> Vec<crate::losses::LossParts> {
+        self.sheave_losses.iter().map(|sl| sl.feyrer.parts(wire_tension_n[sl.wire])).collect()
     }
 
     /// Add `T * d2(length)/dq2` of the line from point `a` to point `b` to `kk`.
@@ -1112,6 +1312,9 @@ impl Mechanism {
             sp.c = w.damping.unwrap_or(self.rig.wire_damping) * sp.k;
         }
         self.static_tensions = wire_tensions.clone();
+        for sl in self.sheave_losses.iter_mut() {
+            sl.static_loss_n = sl.feyrer.loss_n(wire_tensions[sl.wire]);
+        }
         Ok(StaticSolution {
             wire_tensions_n: wire_tensions,
             line_tensions_n: line_tensions,

@@ -3,6 +3,7 @@
 //! quantities the FMU reports.
 
 use crate::integrator::{GeneralisedAlpha, IntegrationError, SecondOrderSystem, SolverSettings, SolverStats, State};
+use crate::losses::LossSettings;
 use crate::mechanism::{Mechanism, MechanismError, ModelOptions, StaticSolution, Workspace};
 use crate::rig::{LineRole, Rig, WireRole};
 use crate::vessel::{PoseHistory, VesselFrame, VesselMotion, VesselTrajectory};
@@ -21,6 +22,11 @@ pub struct SimulationConfig {
     pub stats_start_time: f64,
     /// Derive vessel velocity and acceleration from the pose history instead of taking them as inputs.
     pub rates_from_pose: bool,
+    /// Wire-sheave losses.
+    pub losses: LossSettings,
+    /// Integrate the work the vessel does on the mechanism (one extra force evaluation per internal step), for
+    /// checking the energy balance.
+    pub energy_audit: bool,
 }
 
 impl Default for SimulationConfig {
@@ -31,6 +37,8 @@ impl Default for SimulationConfig {
             engaged: true,
             stats_start_time: 0.0,
             rates_from_pose: false,
+            losses: LossSettings::default(),
+            energy_audit: false,
         }
     }
 }
@@ -99,6 +107,16 @@ pub struct Monitors {
     pub tip_z: RunningStats,
     /// Statistics of the lever angle.
     pub lever_angle: RunningStats,
+    /// Statistics of the EF anchor tension.
+    pub ef_tension: RunningStats,
+    /// Energy dissipated by the wire-sheave losses since initialisation, J.
+    pub loss_energy_j: f64,
+    /// Energy dissipated by the wires' damping since initialisation, J.
+    pub damping_energy_j: f64,
+    /// Work the vessel has done on the mechanism since initialisation (only with the energy audit on), J.
+    pub vessel_work_j: f64,
+    /// Time and powers (loss, damping, vessel) at the last accepted step, for the trapezoidal sums.
+    last_power: Option<(f64, f64, f64, f64)>,
 }
 
 /// Everything that evolves, apart from the integrator state (kept separately so it can be borrowed).
@@ -117,6 +135,7 @@ pub struct Plant {
     stats_start_time: f64,
     ef_spans: Option<std::ops::Range<usize>>,
     ef_anchor_span: Option<usize>,
+    energy_audit: bool,
 }
 
 impl Plant {
@@ -144,7 +163,8 @@ impl SecondOrderSystem for Plant {
         let frame = self.frame_at(t);
         self.mech.evaluate(&mut self.ws, &frame, q, v, f, jac);
     }
-    fn accepted(&mut self, t: f64, q: &[f64], _v: &[f64]) {
+    fn accepted(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        self.account_energy(t, q, v);
         // slack from the last (converged) force evaluation inside the step
         if let Some(r) = self.ef_spans.clone() {
             let slack = r.clone().any(|s| self.ws.span_tension[s] <= 0.0);
@@ -166,11 +186,43 @@ impl SecondOrderSystem for Plant {
             if let Some(d) = self.mech.lever_dof {
                 self.monitors.lever_angle.add(t, q[d] - self.mech.design_angle());
             }
+            if let Some(a) = self.ef_anchor_span {
+                self.monitors.ef_tension.add(t, self.ws.span_tension[a]);
+            }
         }
     }
 }
 
 impl Plant {
+    /// Trapezoidal sums of the dissipated powers (from the last, converged evaluation) and, with the audit on,
+    /// of the vessel's power `-(F . v_o + M . omega)` from the vessel load.
+    fn account_energy(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        let p_vessel = if self.energy_audit {
+            let frame = self.trajectory.frame_at(t);
+            self.mech.place_vessel_points(&mut self.ws, &frame);
+            self.frame_time = f64::NAN;
+            let n = self.mech.dofs();
+            let mut f = vec![0.0; n];
+            self.mech.evaluate(&mut self.ws, &frame, q, v, &mut f, None);
+            let acc: Vec<f64> = (0..n)
+                .map(|i| if self.locked[i] || self.mech.mass[i] == 0.0 { 0.0 } else { f[i] / self.mech.mass[i] })
+                .collect();
+            let (fv, mv) = self.mech.vessel_load(&self.ws, &frame, q, v, &acc);
+            -(fv.dot(&frame.velocity) + mv.dot(&frame.omega))
+        } else {
+            0.0
+        };
+        let (p_loss, p_damp) = (self.ws.loss_power_w, self.ws.damping_power_w);
+        let m = &mut self.monitors;
+        if let Some((t0, l0, d0, v0)) = m.last_power {
+            let dt = t - t0;
+            m.loss_energy_j += 0.5 * dt * (l0 + p_loss);
+            m.damping_energy_j += 0.5 * dt * (d0 + p_damp);
+            m.vessel_work_j += 0.5 * dt * (v0 + p_vessel);
+        }
+        m.last_power = Some((t, p_loss, p_damp, p_vessel));
+    }
+
     fn tip_at(&self, frame: &VesselFrame) -> (Vector3<f64>, Vector3<f64>) {
         let id = &self.mech.rig.payload.as_ref().expect("payload").follows;
         let i = match self.mech.rig.resolve(id).expect("validated") {
@@ -217,8 +269,10 @@ pub struct Observation {
     pub ctw_speed_mps: f64,
     /// Mechanical power the winch delivers to the line (positive when hauling in against the tension), W.
     pub ctw_power_w: f64,
-    /// Total wire-sheave loss force on the hoist wire, N.
+    /// Total wire-sheave loss force on the hoist wire (sum over its sheaves, signed by their running), N.
     pub losses_force_n: f64,
+    /// Energy dissipated by the wire-sheave losses since initialisation, J.
+    pub losses_energy_j: f64,
     /// Resultant force of the mechanism on the vessel, global frame, N.
     pub vessel_force_n: [f64; 3],
     /// Resultant moment about the vessel reference point, global frame, N m.
@@ -291,6 +345,7 @@ impl Simulation {
             return Err(SimulationError::Input(format!("vessel motion at t = {t0} is not finite: {vessel:?}")));
         }
         let mut mech = Mechanism::build(rig, &config.model)?;
+        mech.loss_settings = config.losses;
         let statics = mech.solve_statics(vessel)?;
         let n = mech.dofs();
         let mut pose_history = PoseHistory::default();
@@ -322,6 +377,7 @@ impl Simulation {
             stats_start_time: config.stats_start_time,
             ef_spans,
             ef_anchor_span,
+            energy_audit: config.energy_audit,
         };
         let mut integrator = GeneralisedAlpha::new(n, config.solver);
         let q0 = statics.q.clone();
@@ -406,6 +462,7 @@ impl Simulation {
             self.plant.monitors.payload_z = RunningStats::default();
             self.plant.monitors.tip_z = RunningStats::default();
             self.plant.monitors.lever_angle = RunningStats::default();
+            self.plant.monitors.ef_tension = RunningStats::default();
         }
     }
 
@@ -485,6 +542,10 @@ impl Simulation {
         if let Some(l) = self.ctw_line {
             o.ctw_tension_n = mech.lines[l].tension_n;
         }
+        if let Some(w) = mech.rig.wire_with_role(WireRole::Hoist) {
+            o.losses_force_n = ws.loss_force_n[w];
+        }
+        o.losses_energy_j = self.plant.monitors.loss_energy_j;
         let (fv, mv) = mech.vessel_load(ws, &frame, &q, &v, &acc);
         o.vessel_force_n = fv.into();
         o.vessel_moment_nm = mv.into();

@@ -134,6 +134,8 @@ fn a3_to_a7_damping_and_inertia_comparisons() {
     }
     for w in s3m.wires.iter_mut() {
         w.mass_per_length = 0.0;
+        // massless sheaves cannot carry a loss (the rig is refused); A5 is loss-free anyway
+        w.feyrer = None;
     }
     let reference = linear_response(&s3, &full, VesselDof::Heave, &g);
     let light = linear_response(&s3m, &full, VesselDof::Heave, &g);
@@ -268,11 +270,12 @@ fn slow_heave_is_compensated_and_not_when_disengaged() {
 
 /// Oscillation energy (relative to the static state) after the vessel heaves up and back down smoothly in 5 s
 /// and then stays still, sampled every second for 600 s.
-fn free_vibration_energy(damping: f64, rho_inf: f64, h: f64) -> Vec<f64> {
+fn free_vibration_energy(damping: f64, losses: bool, rho_inf: f64, h: f64) -> Vec<f64> {
     let mut rig = Rig::default_rig();
     rig.wire_damping = damping;
     let cfg = SimulationConfig {
         solver: SolverSettings { max_step: h, rho_inf, ..SolverSettings::default() },
+        losses: efhc::losses::LossSettings { enabled: losses, ..Default::default() },
         ..SimulationConfig::default()
     };
     let mut sim = Simulation::new(&rig, &cfg, 0.0, &VesselMotion::default()).unwrap();
@@ -307,7 +310,7 @@ fn free_vibration_energy(damping: f64, rho_inf: f64, h: f64) -> Vec<f64> {
 /// decreasing with damping on.
 #[test]
 fn energy_is_conserved_without_damping_and_decreases_with_it() {
-    let e = free_vibration_energy(0.0, 1.0, 0.01);
+    let e = free_vibration_energy(0.0, false, 1.0, 0.01);
     let drift = e.iter().map(|x| (x / e[0] - 1.0).abs()).fold(0.0, f64::max);
     println!(
         "energy, undamped full model, rho_inf 1: oscillation energy {:.1} J, max drift {:.4} % over 600 s",
@@ -315,10 +318,13 @@ fn energy_is_conserved_without_damping_and_decreases_with_it() {
         100.0 * drift
     );
     assert!(drift < 1e-3, "drift {drift}");
-    let e = free_vibration_energy(0.01, SolverSettings::default().rho_inf, 0.05);
+    let e = free_vibration_energy(0.01, true, SolverSettings::default().rho_inf, 0.05);
     let rises = e.windows(2).filter(|w| w[1] > w[0] + 1e-9 * e[0].abs()).count();
     let last = *e.last().unwrap();
-    println!("energy, damped, default integrator: {:.1} J -> {:.3} J after 600 s, {rises} increases", e[0], last);
+    println!(
+        "energy, damped, losses on, default integrator: {:.1} J -> {:.3} J after 600 s, {rises} increases",
+        e[0], last
+    );
     assert_eq!(rises, 0);
     assert!(last < 0.5 * e[0]);
 }

@@ -3,6 +3,7 @@
 
 use efhc::integrator::SolverSettings;
 use efhc::linear::{vessel_motion, Linearisation, VesselDof};
+use efhc::losses::LossSettings;
 use efhc::mechanism::{Mechanism, ModelOptions};
 use efhc::rig::Rig;
 use efhc::simulation::{Simulation, SimulationConfig};
@@ -96,6 +97,8 @@ pub fn config(sheave_dofs: bool, max_step: f64) -> SimulationConfig {
     SimulationConfig {
         model: ModelOptions { sheave_dofs, ..ModelOptions::default() },
         solver: SolverSettings { max_step, ..SolverSettings::default() },
+        // the thesis's stage-3 comparisons (chapter 4) are without wire-sheave losses
+        losses: LossSettings { enabled: false, ..LossSettings::default() },
         ..SimulationConfig::default()
     }
 }

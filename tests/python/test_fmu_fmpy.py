@@ -45,14 +45,17 @@ def test_still_vessel_gives_still_payload(fmu_path):
 
 @pytest.mark.parametrize("engaged", [True, False])
 def test_slow_heave_compensated_only_when_engaged(fmu_path, engaged):
-    # 0.05 m at a 200 s period: quasi-static; see the core test for 0.25 m, where the lines' tilt leaves ~2 %
+    # 0.05 m at a 200 s period: quasi-static; see the core test for 0.25 m, where the lines' tilt leaves ~2 %.
+    # Without wire-sheave losses: with them, the lever only turns once the EF wire has stretched enough to
+    # overcome the loss (about 20 kN on the hoist at this speed -> ~1.6 cm of EF stretch), a physical dead band
+    # that test_losses_leave_a_friction_dead_band_in_slow_heave measures.
     inp = heave_input(0.05, 200.0, 600.0)
     res = simulate_fmu(
         str(fmu_path),
         stop_time=600.0,
         output_interval=0.1,
         input=inp,
-        start_values={"efhc.engaged": engaged, "stats.start_time": 400.0},
+        start_values={"efhc.engaged": engaged, "stats.start_time": 400.0, "losses.enabled": False},
         output=["payload.position.z", "crane_tip.position.z", "stats.performance"],
     )
     last = res["time"] >= 400.0
@@ -152,3 +155,22 @@ def test_get_with_an_unknown_value_reference_is_refused(new_slave, vrs, call, ty
     slave.exitInitializationMode()
     slave.doStep(0.0, 0.1)
     assert np.isfinite(slave.getReal([vrs["payload.position.z"]])[0])
+
+
+def test_losses_leave_a_friction_dead_band_in_slow_heave(fmu_path):
+    """With losses on, slow heave is compensated only partly, and more loss means more payload motion."""
+    inp = heave_input(0.05, 200.0, 600.0)
+    ratios = []
+    for factor in [0.5, 1.0, 2.0]:
+        res = simulate_fmu(
+            str(fmu_path),
+            stop_time=600.0,
+            output_interval=0.1,
+            input=inp,
+            start_values={"losses.factor": factor},
+            output=["payload.position.z", "crane_tip.position.z", "losses.force"],
+        )
+        last = res["time"] >= 400.0
+        ratios.append(np.std(res["payload.position.z"][last]) / np.std(res["crane_tip.position.z"][last]))
+        assert np.max(np.abs(res["losses.force"][last])) > 0.0
+    assert 0.02 < ratios[0] < ratios[1] < ratios[2] < 1.0, ratios
