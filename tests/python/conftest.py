@@ -163,6 +163,7 @@ def _callbacks_with(sink: LogSink):
 
 @pytest.fixture(scope="session")
 def extracted_fmu(fmu_path: Path, tmp_path_factory) -> Path:
+    """The FMU unzipped once per session (fmpy.extract) into a temporary folder; instances load its .so."""
     from fmpy import extract
 
     return Path(extract(str(fmu_path), str(tmp_path_factory.mktemp("efhc_fmu"))))

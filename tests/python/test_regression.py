@@ -61,9 +61,10 @@ def test_fmu_reproduces_its_reference(fmu_path, model_description, case):
         bad = err > allowed
         if bad.any():
             k = int(np.argmax(err - allowed))
+            new, old = float(values[k, j]), float(ref[k, jr])
             problems.append(
                 f"  {name}: {bad.sum()} of {len(err)} samples outside |d| <= {atol:g} + {rtol:g} |ref|; worst at "
-                f"t = {t[k]:g} s: {float(values[k, j])!r} against {float(ref[k, jr])!r} (d = {values[k, j] - ref[k, jr]:.3e})"
+                f"t = {t[k]:g} s: {new!r} against {old!r} (d = {new - old:.3e})"
             )
     assert not problems, f"case {case['name']}: the FMU no longer reproduces {path.name}:\n" + "\n".join(problems) + (
         "\n" + HOW
