@@ -58,7 +58,26 @@ impl<'lib> Driver<'lib> {
         params: &[(&str, f64)],
         initial: &VesselState,
     ) -> Result<Self, String> {
-        let slave = Fmi2Slave::instantiate(lib, name, &desc.guid, None, false, false)?;
+        Self::with_logging(lib, desc, name, params, initial, false)
+    }
+
+    /// As [`Driver::new`]; with `logging` the messages accompanying fmi2Warning,
+    /// fmi2Discard and fmi2Error plus the model's `logEvents` are forwarded (no call trace).
+    pub fn with_logging(
+        lib: &'lib Fmi2Library,
+        desc: &FmuDescription,
+        name: &str,
+        params: &[(&str, f64)],
+        initial: &VesselState,
+        logging: bool,
+    ) -> Result<Self, String> {
+        let slave = Fmi2Slave::instantiate(lib, name, &desc.guid, None, logging, false)?;
+        if logging {
+            let cats = ["logStatusWarning", "logStatusDiscard", "logStatusError", "logEvents"];
+            if slave.set_debug_logging(true, &cats) != fmi2OK {
+                return Err(format!("fmi2SetDebugLogging({cats:?}) failed"));
+            }
+        }
         let motion_vrs: Vec<u32> = MOTION_INPUTS.iter().map(|n| desc.real_vr(n)).collect();
         let outs: Vec<_> =
             desc.variables.iter().filter(|v| v.var_type == VarType::Real && v.causality == Causality::Output).collect();

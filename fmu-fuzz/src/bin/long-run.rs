@@ -1,0 +1,202 @@
+//! Long run of the EFHC FMU through its C functions (issue 7, item 3): a still start, an
+//! irregular sea for many hours, a taper back to still water and a still hold; prints the
+//! drift of the static equilibrium, the energy figures the FMU exposes, and the process RSS
+//! over time. Exits with 1 if a step fails, an output is non-finite, the equilibrium drifts
+//! beyond the tolerances below, or RSS grows by more than 2 MB after the first hour.
+//!
+//! ```text
+//! cargo run --release -p fmu-fuzz --bin long-run -- --hours 24 --hs 2.5 --tp 9 --h 0.1
+//! ```
+//!
+//! Tolerances (stated, not tuned to a result): payload height 5 mm, lever angle 1e-3 rad,
+//! EF wire tension 0.5 % of its static value. Energy balance: checked only if the FMU has
+//! the outputs `energy.vessel_work`, `energy.mechanical`, `energy.damping`, `ctw.work` and
+//! `losses.energy` (J): `vessel_work + ctw_work - d(mechanical) - damping - losses` within
+//! 1 % of the vessel work; otherwise the missing names are listed.
+
+use efhc::fmi2::dynlib::Fmi2Library;
+use efhc::fmi2::types::*;
+use fmu_fuzz::drive::Driver;
+use fmu_fuzz::fuzz::rss_kb;
+use fmu_fuzz::sea::{IrregularSea, VesselState};
+use fmu_fuzz::target::{find_fmu_library, FmuDescription};
+use std::path::PathBuf;
+use std::time::Instant;
+
+fn arg<T: std::str::FromStr>(args: &[String], name: &str, default: T) -> T {
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1))
+        .map(|v| v.parse().unwrap_or_else(|_| panic!("{name}: cannot parse '{v}'")))
+        .unwrap_or(default)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let hours: f64 = arg(&args, "--hours", 24.0);
+    let hs: f64 = arg(&args, "--hs", 2.5);
+    let tp: f64 = arg(&args, "--tp", 9.0);
+    let h: f64 = arg(&args, "--h", 0.1);
+    let seed: u64 = arg(&args, "--seed", 7);
+    let so = match args.iter().position(|a| a == "--so").and_then(|i| args.get(i + 1)) {
+        Some(p) => PathBuf::from(p),
+        None => find_fmu_library().unwrap_or_else(|e| {
+            eprintln!("long-run: {e}");
+            std::process::exit(2)
+        }),
+    };
+    // SAFETY: loading the FMU under test, as a master does.
+    let lib = unsafe { Fmi2Library::load(&so) }.unwrap_or_else(|e| {
+        eprintln!("long-run: {e}");
+        std::process::exit(2)
+    });
+    let desc = FmuDescription::efhc_default();
+    let sea = IrregularSea::jonswap(hs, tp, 3.3, 200, seed);
+    let still = VesselState::default();
+    let mut d = Driver::new(&lib, &desc, "long", &[], &still).unwrap_or_else(|e| {
+        eprintln!("long-run: {e}");
+        std::process::exit(2)
+    });
+    let names = ["payload.position.z", "lever.angle", "ef_wire.tension", "hoist_wire.tension", "ctw.payout"];
+    let idx: Vec<usize> = names.iter().map(|n| d.output_index(n).expect("output")).collect();
+    let energy_names = ["energy.vessel_work", "energy.mechanical", "energy.damping", "ctw.work", "losses.energy"];
+    let energy_idx: Vec<Option<usize>> = energy_names.iter().map(|n| d.output_index(n)).collect();
+    let mut failures: Vec<String> = Vec::new();
+    let t0 = Instant::now();
+    let mut steps = 0u64;
+    let mut nonfinite = 0u64;
+    let mut run = |d: &mut Driver, m: &dyn Fn(f64) -> VesselState, duration: f64, failures: &mut Vec<String>| {
+        let n = (duration / h).round() as u64;
+        let mut last = None;
+        for _ in 0..n {
+            let t = d.t;
+            let r = d.step(&m(t), h);
+            steps += 1;
+            if r.status != fmi2OK {
+                let msg = r.messages.first().map(|m| m.message.clone()).unwrap_or_default();
+                failures.push(format!("{} at t = {t}: {msg}", r.status.name()));
+                return last;
+            }
+            let o = r.outputs.expect("outputs");
+            if o.iter().any(|x| !x.is_finite()) {
+                nonfinite += 1;
+            }
+            last = Some(o);
+        }
+        last
+    };
+    println!("long-run: {} | Hs {hs} m, Tp {tp} s, {hours} h, h = {h} s, seed {seed}", so.display());
+    let eq0 = run(&mut d, &|_| still, 60.0, &mut failures).expect("still start");
+    let rss0 = rss_kb();
+    println!("RSS after the still start: {rss0} kB");
+    let mut rss_hour1 = rss0;
+    let mut rss_max_after_hour1 = 0;
+    let whole = hours.floor() as u64;
+    let t_sea0 = d.t;
+    let mut last = eq0.clone();
+    for hour in 0..whole.max(1) {
+        let dur = if whole == 0 { hours * 3600.0 } else { 3600.0 };
+        let Some(o) = run(&mut d, &|t| sea.at(t - t_sea0), dur, &mut failures) else { break };
+        last = o;
+        let rss = rss_kb();
+        if hour == 0 {
+            rss_hour1 = rss;
+        } else {
+            rss_max_after_hour1 = rss_max_after_hour1.max(rss);
+        }
+        println!(
+            "hour {:>3}: RSS {rss} kB, {:.0} s wall, payload z {:.4} m, lever {:.4} rad",
+            hour + 1,
+            t0.elapsed().as_secs_f64(),
+            last[idx[0]],
+            last[idx[1]]
+        );
+        if !failures.is_empty() {
+            break;
+        }
+    }
+    // taper the sea to still water over 120 s, then hold still for 600 s
+    let t_taper = d.t;
+    let taper = |t: f64| {
+        let x = ((t - t_taper) / 120.0).clamp(0.0, 1.0);
+        let w = 0.5 * (1.0 + (std::f64::consts::PI * x).cos());
+        let dw = -0.5 * std::f64::consts::PI / 120.0 * (std::f64::consts::PI * x).sin();
+        let m = sea.at(t - t_sea0);
+        let mut s = VesselState::default();
+        if x < 1.0 {
+            for k in 0..3 {
+                // product rule for the tapered motion w(t) * m(t)
+                s.pos[k] = w * m.pos[k];
+                s.vel[k] = w * m.vel[k] + dw * m.pos[k];
+                s.acc[k] = w * m.acc[k] + 2.0 * dw * m.vel[k];
+            }
+        }
+        s
+    };
+    if failures.is_empty() {
+        run(&mut d, &taper, 120.0, &mut failures);
+    }
+    let eq1 = if failures.is_empty() { run(&mut d, &|_| still, 600.0, &mut failures) } else { None };
+    let wall = t0.elapsed().as_secs_f64();
+    println!(
+        "{steps} steps in {wall:.0} s ({:.0} steps/s, {:.1} us per step)",
+        steps as f64 / wall,
+        1e6 * wall / steps as f64
+    );
+    if nonfinite > 0 {
+        failures.push(format!("{nonfinite} steps with non-finite outputs and fmi2OK"));
+    }
+    if let Some(eq1) = eq1 {
+        println!("static equilibrium before the sea / after the sea and 600 s still:");
+        let tol = [5e-3, 1e-3, 0.005 * eq0[idx[2]].abs(), f64::INFINITY, f64::INFINITY];
+        for (k, n) in names.iter().enumerate() {
+            let (a, b) = (eq0[idx[k]], eq1[idx[k]]);
+            let ok = (b - a).abs() <= tol[k];
+            println!(
+                "  {n:<22} {a:>16.6} {b:>16.6}  drift {:>12.3e}  tolerance {:.1e} {}",
+                b - a,
+                tol[k],
+                if ok { "" } else { "EXCEEDED" }
+            );
+            if !ok {
+                failures.push(format!("{n} drifted by {:.3e}", b - a));
+            }
+        }
+        let missing: Vec<&str> =
+            energy_names.iter().zip(&energy_idx).filter(|(_, i)| i.is_none()).map(|(n, _)| *n).collect();
+        for (n, i) in energy_names.iter().zip(&energy_idx) {
+            if let Some(i) = i {
+                println!("  {n:<22} {:>16.6e} J at the end", eq1[*i]);
+            }
+        }
+        if missing.is_empty() {
+            let e = |k: usize| eq1[energy_idx[k].expect("present")];
+            let e0 = |k: usize| eq0[energy_idx[k].expect("present")];
+            let residual = (e(0) - e0(0)) + (e(3) - e0(3)) - (e(1) - e0(1)) - (e(2) - e0(2)) - (e(4) - e0(4));
+            println!(
+                "energy balance residual {residual:.4e} J ({:.3} % of the vessel work)",
+                100.0 * residual / (e(0) - e0(0)).abs().max(1.0)
+            );
+            if residual.abs() > 0.01 * (e(0) - e0(0)).abs() {
+                failures.push("energy balance beyond 1 % of the vessel work".into());
+            }
+        } else {
+            println!("energy balance: not checked, the FMU lacks the outputs {missing:?}");
+        }
+    }
+    let _ = last;
+    let growth = rss_max_after_hour1.saturating_sub(rss_hour1);
+    println!("RSS: {rss0} kB after the still start, {rss_hour1} kB after hour 1, max {rss_max_after_hour1} kB later (growth {growth} kB)");
+    if whole > 1 && growth > 2048 {
+        failures.push(format!("RSS grew by {growth} kB after the first hour"));
+    }
+    if failures.is_empty() {
+        println!("long-run: OK");
+    } else {
+        println!("long-run: FAILED");
+        for f in &failures {
+            println!("  {f}");
+        }
+        std::process::exit(1);
+    }
+}
