@@ -29,7 +29,7 @@ from efhc_studies import DEFAULT_FMU, DEFAULT_RAOS, REPO_ROOT, plots, reference 
 from efhc_studies.run import metrics, simulate, thesis_case  # noqa: E402
 from efhc_studies.sea import SeaState  # noqa: E402
 from efhc_studies.studies import fmu_defaults  # noqa: E402
-from efhc_studies.vessel import RaoTable  # noqa: E402
+from efhc_studies.vessel import RaoTable, quasi_static_compensation  # noqa: E402
 
 
 def parse_args(argv=None):
@@ -79,6 +79,15 @@ THESIS_ROWS = {
     "r6_cl": ("5.2.4 (T3)", None, None, None, None, reference.T3["payload_m"], reference.T3["performance"]),
     "tuned_cl": ("5.4 (T4), ratio 4.25-4.5", None, None, None, None, reference.T4["payload_m"], reference.T4["performance"]),
 }
+
+
+def rig_points(path: Path = REPO_ROOT / "rigs" / "stage3.json") -> tuple | None:
+    """(crane tip, EF-wire deck fairlead) vessel-frame positions [m] from the default rig, or None."""
+    try:
+        pts = {p["id"]: p.get("position") for p in json.loads(path.read_text())["points"]}
+        return tuple(pts["boom_tip"]), tuple(pts["s14"])
+    except (OSError, KeyError, TypeError, ValueError):
+        return None
 
 
 def fmt(v, nd=2):
@@ -138,11 +147,10 @@ def main(argv=None) -> int:
 
     from tqdm import tqdm
 
-    rows, runs_first = [], {}
+    rows, runs_first, bounds = [], {}, []
     t_all = time.perf_counter()
     n_runs = len(vessels) * len(todo)
     bar = tqdm(total=n_runs * args.duration, unit="sim-s", unit_scale=True, desc="main job", file=sys.stderr, dynamic_ncols=True, mininterval=1.0)
-    done_time = 0.0
     syn_first = None
     for vessel in vessels:
         for cid, label, params in todo:
@@ -157,7 +165,7 @@ def main(argv=None) -> int:
             bar.set_postfix_str(f"{vessel}: {label}")
             last = [0.0]
 
-            def progress(t, last=last, base=done_time):
+            def progress(t, last=last):
                 if t - last[0] >= 60.0 or t >= args.duration - 1e-9:
                     bar.update(t - last[0])
                     last[0] = t
@@ -166,11 +174,19 @@ def main(argv=None) -> int:
             res, syn = simulate(case, args.fmu, table_raos, progress=progress)
             m = metrics(case, res, syn)
             m["wall_s"] = time.perf_counter() - t0
-            done_time += args.duration
             rows.append({"vessel": vessel, "id": cid, "label": label, "metrics": m, "notes": syn.notes, "gains": syn.gains})
             if vessel == vessels[0]:
                 runs_first[label] = res
                 syn_first = syn_first or syn
+            if cid == "no_efhc" and rig_points() is not None:
+                tip_p, fl_p = rig_points()
+                q = quasi_static_compensation(syn, tip_p, fl_p)
+                bounds.append(
+                    f"Quasi-static bound, vessel '{vessel}' (EF fairlead {fl_p}, crane tip {tip_p}): crane tip SDA "
+                    f"{q['crane_tip_sda_m']:.3f} m, fairlead {q['fairlead_sda_m']:.3f} m, best ratio {q['best_ratio']:.2f}, "
+                    f"residual payload SDA {q['residual_payload_sda_m']:.3f} m, performance at most "
+                    f"{100 * q['performance_bound']:.0f} %.\n"
+                )
     bar.close()
     wall = time.perf_counter() - t_all
 
@@ -184,6 +200,7 @@ def main(argv=None) -> int:
         f"with heave/roll/pitch gains {', '.join(f'{k} {v:.3g}' for k, v in rows[0]['gains'].items() if v != 1.0)} "
         f"to match Table 5.1; 'hull': box-hull RAOs as they are. One-way coupled (the mechanism does not move the vessel).\n"
         + "".join(f"Note: {n}\n" for n in notes)
+        + "".join(bounds)
         + "EF-wire columns are left out for the locked lever: its EF wire still hangs from the fixed lever and only "
         "loads the (one-way coupled) vessel.\n"
         + f"Wall time {wall:.1f} s for {n_runs} runs.\n\n"

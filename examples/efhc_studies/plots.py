@@ -190,9 +190,12 @@ def study(df: pd.DataFrame, name: str, path) -> Path:
             a2b.plot(x, m, "k^--", label="EF tension std")
             a2b.set_ylabel("EF-wire tension std [kN]")
             a2b.grid(False)
-            a2b.legend(loc="upper center", fontsize=8)
         a1.legend(fontsize=8)
         _sda_panel(a2, df, xlabel)
+        if name == "loss_factor":  # one legend for both y axes, where the curves leave room
+            h1, l1 = a2.get_legend_handles_labels()
+            h2, l2 = a2b.get_legend_handles_labels()
+            a2.legend(h1 + h2, l1 + l2, loc="center left", fontsize=8)
         if name == "ratio":
             a2.plot([4.25], [reference.T4["payload_m"]], "r*", ms=11, label="thesis payload, ratio 4.25 (T4)")
             a2.plot([6.0], [reference.T3["payload_m"]], "rs", label="thesis payload, ratio 6 (T3)")

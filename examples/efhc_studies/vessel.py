@@ -330,3 +330,27 @@ def synthesise(
         arr[name] = col
     spectral = {d: sda_from_components(comps.amplitude, rao[j]) for j, d in enumerate(DOFS)}
     return Synthesis(inputs=arr, components=comps, rao=rao, gains=gains, notes=notes, spectral_sda=spectral)
+
+
+def quasi_static_compensation(syn: Synthesis, tip_point, fairlead_point, n_falls: int = 6) -> dict:
+    """What a perfect, quasi-static EFHC could do with this vessel motion (spectral, no FMU).
+
+    Quasi-statically the lever pays out hoist wire so that the payload's vertical motion is
+    tip - (ratio / n_falls) * fairlead (the EF wire is vertical below its deck fairlead). The ratio that
+    minimises that residual's variance is n_falls * c with c = Re<tip, fairlead> / <fairlead, fairlead> over the
+    wave components. Returns the crane-tip and fairlead SDAs [m], that ratio, the residual payload SDA [m]
+    and the performance it would give (an upper bound for the dynamic system with the same geometry).
+    """
+    a = syn.components.amplitude
+    tip = vertical_rao_of_point(syn.rao, tip_point)
+    fl = vertical_rao_of_point(syn.rao, fairlead_point)
+    c = float(np.sum(a**2 * (tip * np.conj(fl)).real) / np.sum(a**2 * np.abs(fl) ** 2))
+    residual = sda_from_components(a, tip - c * fl)
+    tip_sda = sda_from_components(a, tip)
+    return {
+        "crane_tip_sda_m": tip_sda,
+        "fairlead_sda_m": sda_from_components(a, fl),
+        "best_ratio": n_falls * c,
+        "residual_payload_sda_m": residual,
+        "performance_bound": 1.0 - residual / tip_sda,
+    }

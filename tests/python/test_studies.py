@@ -225,3 +225,17 @@ def test_main_job_refuses_to_run_without_the_rao_file(fmu_path, tmp_path, capsys
     rc = main_job.main(["--fmu", str(fmu_path), "--raos", str(missing), "--out", str(tmp_path / "o"), "--duration", "60"])
     assert rc == 2
     assert str(missing) in capsys.readouterr().err
+
+
+def test_quasi_static_bound_is_ratio_n_falls_for_pure_heave_and_lower_with_pitch():
+    from efhc_studies.vessel import quasi_static_compensation
+
+    omega = np.linspace(0.1, 3.0, 30)
+    heave = RaoTable.from_dict(table_dict(omega, [180.0], lambda j, h, w: np.where(j == 2, 1.0, 0.0) + 0 * w))
+    syn = synthesise(heave, SeaState(), 60.0, 0.1, 100)
+    q = quasi_static_compensation(syn, (-80.0, -35.0, 100.0), (-104.0, 0.0, 6.5))
+    assert abs(q["best_ratio"] - 6.0) < 1e-9 and q["residual_payload_sda_m"] < 1e-9
+    # pitch only: every point moves with -x * pitch, so the tip moves 80/104 of the fairlead
+    pitch = RaoTable.from_dict(table_dict(omega, [180.0], lambda j, h, w: np.where(j == 4, 0.01, 0.0) + 0 * w))
+    q = quasi_static_compensation(synthesise(pitch, SeaState(), 60.0, 0.1, 100), (-80.0, 0.0, 100.0), (-104.0, 0.0, 6.5))
+    assert abs(q["best_ratio"] - 6.0 * 80.0 / 104.0) < 1e-9 and q["residual_payload_sda_m"] < 1e-9
