@@ -6,6 +6,11 @@
 //! external load present at the start of the first step is taken as that static load and subtracted
 //! from then on, so a coupled system in calm water stays still; only load *changes* move the vessel.
 //! With `trim.auto = false` the `trim.*` parameters are subtracted instead.
+//!
+//! Coupling: a fixed-step master holds each input over the step that follows it, which delays the
+//! mechanism's load by about half a step. With `external_load.extrapolate` (default) the vessel
+//! extrapolates the load linearly from its values at this and the previous communication point, which
+//! removes that first-order delay (a second-order error remains).
 
 use crate::dynamics::{
     acceleration, efhc_inputs, generalised_load, LinearVessel, Newmark, VesselSettings, VesselState,
@@ -108,6 +113,7 @@ mod vr {
     // Boolean
     pub const TRIM_AUTO: u32 = 0;
     pub const EXT_ENABLED: u32 = 1;
+    pub const EXT_EXTRAPOLATE: u32 = 2;
 }
 
 /// Parameter values (everything the user may set).
@@ -147,6 +153,8 @@ pub struct Params {
     pub trim_auto: bool,
     /// Apply the external load (false: one-way coupling, the vessel ignores its inputs).
     pub external_enabled: bool,
+    /// Extrapolate the external load linearly over a step from its last two values (false: hold it).
+    pub extrapolate: bool,
 }
 
 impl Params {
@@ -170,6 +178,7 @@ impl Params {
             components: 200,
             trim_auto: true,
             external_enabled: true,
+            extrapolate: true,
         }
     }
 
@@ -217,6 +226,8 @@ pub struct Snapshot {
     state: VesselState,
     trim_applied: [f64; 6],
     trim_captured: bool,
+    /// The inputs of the previous step and that step's size (for the extrapolation).
+    prev_inputs: Option<([f64; 6], f64)>,
 }
 
 /// The built pieces that follow from the parameters.
@@ -396,6 +407,14 @@ fn table(p: &Params) -> Vec<Variable> {
             .with_start(Start::Boolean(p.external_enabled))
             .with_description("false: the vessel ignores its external-load inputs (one-way coupling)"),
     );
+    vars.push(
+        Variable::boolean("external_load.extrapolate", vr::EXT_EXTRAPOLATE, C::Parameter, V::Fixed)
+            .with_initial(Initial::Exact)
+            .with_start(Start::Boolean(p.extrapolate))
+            .with_description(
+                "true: within a step the external load is extrapolated linearly from its values at this and the previous communication point (compensates the master's one-step hold); false: held constant",
+            ),
+    );
     vars
 }
 
@@ -425,6 +444,7 @@ impl VesselModel {
                 state: VesselState::default(),
                 trim_applied: [0.0; 6],
                 trim_captured: false,
+                prev_inputs: None,
             },
             hull,
             built: None,
@@ -457,13 +477,13 @@ impl VesselModel {
         Ok(Built { vessel, waves, stepper: None })
     }
 
-    fn load_at(&self, b: &Built, t: f64, q: &[f64; 6]) -> [f64; 6] {
+    /// Wave load plus the generalised external load `ext` (global force and moment, before the trim).
+    fn load_at(&self, b: &Built, t: f64, q: &[f64; 6], ext: &[f64; 6]) -> [f64; 6] {
         let mut f = b.waves.load(t - self.s.start_time);
         if self.s.params.external_enabled {
-            let x = &self.s.inputs;
             let tr = &self.s.trim_applied;
-            let force = [x[0] - tr[0], x[1] - tr[1], x[2] - tr[2]];
-            let moment = [x[3] - tr[3], x[4] - tr[4], x[5] - tr[5]];
+            let force = [ext[0] - tr[0], ext[1] - tr[1], ext[2] - tr[2]];
+            let moment = [ext[3] - tr[3], ext[4] - tr[4], ext[5] - tr[5]];
             let g = generalised_load(q, &force, &moment);
             for d in 0..6 {
                 f[d] += g[d];
@@ -565,6 +585,7 @@ impl FmuModel for VesselModel {
         match r {
             vr::TRIM_AUTO => self.s.params.trim_auto,
             vr::EXT_ENABLED => self.s.params.external_enabled,
+            vr::EXT_EXTRAPOLATE => self.s.params.extrapolate,
             _ => unreachable!("layer checked vr {r}"),
         }
     }
@@ -608,6 +629,7 @@ impl FmuModel for VesselModel {
         match r {
             vr::TRIM_AUTO => self.s.params.trim_auto = value,
             vr::EXT_ENABLED => self.s.params.external_enabled = value,
+            vr::EXT_EXTRAPOLATE => self.s.params.extrapolate = value,
             _ => return Err(format!("Boolean {r} cannot be set")),
         }
         Ok(())
@@ -632,7 +654,7 @@ impl FmuModel for VesselModel {
         }
         let t0 = self.s.start_time;
         self.s.state = VesselState { t: t0, ..VesselState::default() };
-        let f = if self.s.trim_captured { self.load_at(&b, t0, &[0.0; 6]) } else { b.waves.load(0.0) };
+        let f = if self.s.trim_captured { self.load_at(&b, t0, &[0.0; 6], &self.s.inputs) } else { b.waves.load(0.0) };
         self.s.state.a = acceleration(&b.vessel, &self.s.state.q, &self.s.state.v, &f);
         let tn = natural_periods(&b.vessel);
         log.info(
@@ -665,7 +687,7 @@ impl FmuModel for VesselModel {
             );
             // the acceleration at the step start with the trim in force
             let b = self.built.as_ref().expect("initialized");
-            let f = self.load_at(b, t, &self.s.state.q);
+            let f = self.load_at(b, t, &self.s.state.q, &self.s.inputs);
             self.s.state.a = acceleration(&b.vessel, &self.s.state.q, &self.s.state.v, &f);
         }
         let mut b = self.built.take().expect("initialized");
@@ -675,15 +697,32 @@ impl FmuModel for VesselModel {
             b.stepper = Some(Newmark::new(&b.vessel, dt));
         }
         let stepper = b.stepper.as_ref().expect("just built");
+        // external load within the step: held, or extrapolated from the previous communication point
+        let x0 = self.s.inputs;
+        let slope = match self.s.prev_inputs {
+            Some((prev, hp)) if self.s.params.extrapolate && hp > 0.0 => {
+                let mut d = [0.0; 6];
+                for i in 0..6 {
+                    d[i] = (x0[i] - prev[i]) / hp;
+                }
+                d
+            }
+            _ => [0.0; 6],
+        };
         let mut st = self.s.state;
         st.t = t;
         for k in 0..n as usize {
             let t1 = if k + 1 == n as usize { t + h } else { t + dt * (k + 1) as f64 };
-            let f = self.load_at(&b, t1, &st.q);
+            let mut ext = x0;
+            for i in 0..6 {
+                ext[i] += slope[i] * (t1 - t);
+            }
+            let f = self.load_at(&b, t1, &st.q, &ext);
             st = stepper.step(&b.vessel, &st, &f);
             st.t = t1;
         }
         self.built = Some(b);
+        self.s.prev_inputs = Some((x0, h));
         if st.q.iter().chain(st.v.iter()).any(|x| !x.is_finite()) {
             return StepOutcome::Error(format!("vessel state is not finite at t = {} s", t + h));
         }
@@ -701,6 +740,7 @@ impl FmuModel for VesselModel {
             state: VesselState::default(),
             trim_applied: [0.0; 6],
             trim_captured: false,
+            prev_inputs: None,
         };
         self.built = None;
         Ok(())

@@ -116,3 +116,32 @@ fn communication_step_does_not_change_the_uncoupled_response() {
     let scale = res[0][2].abs().max(1e-3);
     assert!((res[0][2] - res[1][2]).abs() < 0.01 * scale, "heave {} vs {}", res[0][2], res[1][2]);
 }
+
+/// Roll after `t_end` s under an external roll moment `m0 sin(w t)` sampled at the communication points.
+fn roll_under_sampled_moment(h: f64, extrapolate: bool, t_end: f64) -> f64 {
+    let (mut m, mut log) = model(0.0);
+    let ex = vr(&m, "external_load.extrapolate");
+    m.set_boolean(ex, extrapolate, &mut log).unwrap();
+    init(&mut m, &mut log);
+    let (m0, w): (f64, f64) = (2.0e7, 0.3);
+    let mut t = 0.0;
+    let n = (t_end / h).round() as usize;
+    for k in 0..n {
+        m.set_real(3, m0 * (w * t).sin(), &mut log).unwrap();
+        assert_eq!(m.do_step(t, h, &mut log), StepOutcome::Ok);
+        t = (k + 1) as f64 * h;
+    }
+    m.get_real(103)
+}
+
+#[test]
+fn load_extrapolation_removes_most_of_the_hold_delay() {
+    let reference = roll_under_sampled_moment(0.002, false, 100.0);
+    let hold = roll_under_sampled_moment(0.1, false, 100.0);
+    let extrapolated = roll_under_sampled_moment(0.1, true, 100.0);
+    let (e_hold, e_ex) = ((hold - reference).abs(), (extrapolated - reference).abs());
+    assert!(
+        e_ex < 0.2 * e_hold,
+        "roll error: held {e_hold:e} rad, extrapolated {e_ex:e} rad (reference {reference:e})"
+    );
+}
