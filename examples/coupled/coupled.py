@@ -244,11 +244,10 @@ class FmpyCoupling:
         """One Jacobi step of the two-way system."""
         v, e = self.fmu["vessel"], self.fmu["efhc"]
         motion = v.getReal(self.motion_vr_v)
-        load = e.getReal(self.load_vr_e)
-        e.setReal(self.motion_vr_e, motion)
+        load = e.getReal(self.load_vr_e)  # the load at t, before the EFHC steps
         v.setReal(self.load_vr_v, load)
+        self.exchange(motion, h)
         v.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
-        e.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
         self.t += h
 
     def get(self, inst, name) -> float:
