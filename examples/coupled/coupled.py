@@ -221,6 +221,7 @@ class FmpyCoupling:
         self.load_vr_e = [self.vr["efhc"][a].valueReference for a, _ in LOADS]
         self.load_vr_v = [self.vr["vessel"][b].valueReference for _, b in LOADS]
         self.t = 0.0
+        self._t_ns = 0
 
     def _set(self, inst, values):
         f = self.fmu[inst]
@@ -248,7 +249,10 @@ class FmpyCoupling:
         v.setReal(self.load_vr_v, load)
         self.exchange(motion, h)
         v.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
-        self.t += h
+        # time on libcosim's grid (integer nanoseconds), not an accumulated float sum, so both masters
+        # pass the FMUs the same communication points
+        self._t_ns += _ns(h)
+        self.t = self._t_ns / NS
 
     def get(self, inst, name) -> float:
         """Current value of a Real variable."""
