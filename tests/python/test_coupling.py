@@ -116,3 +116,32 @@ def test_coupled_system_in_calm_water_stays_still(vessel_fmu):
     assert fz < 0
     np.testing.assert_allclose(res["vessel_load.force.z"], fz, rtol=1e-9)
     np.testing.assert_allclose(res["vessel_load.moment.x"], res["trim.applied.moment.x"][-1], rtol=1e-9, atol=1.0)
+
+
+@pytest.mark.parametrize("heading", [180.0, 135.0])
+def test_vessel_fmu_in_a_near_regular_wave_reproduces_motion_raos_json(vessel_fmu, heading):
+    """End to end through fmpy: one wave component near 0.65 rad/s (where the FMU's constant added mass
+    and damping are taken), heave and pitch amplitude and phase against the wave elevation output equal the
+    checked-in motion RAOs: the FMU, the hull data and motion_raos.json share their conventions."""
+    import json
+
+    from fmpy import simulate_fmu
+    from scipy.signal import hilbert
+
+    res = simulate_fmu(str(vessel_fmu), stop_time=900.0, output_interval=0.1,
+                       start_values={"sea.components": 1, "sea.omega_min": 0.6499, "sea.omega_max": 0.6501,
+                                     "sea.Hs": 1.0, "sea.Tp": 9.0, "sea.heading": heading},
+                       output=["wave.elevation", "vessel.position.z", "vessel.orientation.pitch"])
+    raos = json.loads((ROOT / "data" / "hull" / "motion_raos.json").read_text())
+    iw = int(np.argmin(np.abs(np.array(raos["omega_rad_s"]) - 0.65)))
+    ih = raos["heading_deg"].index(heading)
+    m = res["time"] > 600.0
+    he = hilbert(res["wave.elevation"][m])
+    for dof, name in ((2, "vessel.position.z"), (4, "vessel.orientation.pitch")):
+        hx = hilbert(res[name][m])
+        core = slice(200, -200)  # away from the Hilbert transform's end effects
+        ratio = hx[core] / he[core]
+        amp, phase = np.mean(np.abs(ratio)), np.angle(np.mean(ratio / np.abs(ratio)))
+        want_a, want_p = raos["amplitude"][dof][ih][iw], raos["phase_rad"][dof][ih][iw]
+        assert abs(amp / want_a - 1.0) < 0.02, (name, amp, want_a)
+        assert abs(np.angle(np.exp(1j * (phase - want_p)))) < 0.03, (name, phase, want_p)
