@@ -839,6 +839,37 @@ fn instances_are_independent_across_threads() {
     }
 }
 
+/// Regression (issue 7): the layer never reports fmi2OK with a non-finite Real output,
+/// whatever the model does; it reports fmi2Error naming the outputs.
+#[test]
+fn non_finite_outputs_are_an_error_not_ok() {
+    // at initialisation: a = (F - k x - c v) / m = (0 - inf + inf) / 1 = NaN
+    let (mut i, log) = new_instance(false);
+    for (vr, v) in [(VR_X, 1e308), (VR_V, 1e308), (VR_K, 1e308), (VR_C, -1e308)] {
+        assert_eq!(i.set_real(&[vr], &[v]), fmi2OK);
+    }
+    assert_eq!(i.setup_experiment(None, 0.0, None), fmi2OK);
+    assert_eq!(i.enter_initialization_mode(), fmi2OK);
+    assert_eq!(i.exit_initialization_mode(), fmi2Error);
+    let msg = last_error(&log);
+    assert!(msg.contains("initial outputs are not finite (a = NaN)"), "{msg}");
+    assert_eq!(i.state(), ModelState::Error);
+    // after a step: x = 1e307 after the step, then a = -k x = -inf
+    let (mut i, log) = new_instance(false);
+    for (vr, v) in [(VR_X, 0.0), (VR_V, 1e308), (VR_K, 1e308), (VR_C, 0.0), (VR_X_LIMIT, f64::MAX)] {
+        assert_eq!(i.set_real(&[vr], &[v]), fmi2OK);
+    }
+    assert_eq!(i.set_integer(&[VR_SUBSTEPS], &[1]), fmi2OK);
+    assert_eq!(i.setup_experiment(None, 0.0, None), fmi2OK);
+    assert_eq!(i.enter_initialization_mode(), fmi2OK);
+    assert_eq!(i.exit_initialization_mode(), fmi2OK, "finite initial outputs");
+    assert_eq!(i.do_step(0.0, 0.1, false), fmi2Error);
+    let msg = last_error(&log);
+    assert!(msg.contains("gave non-finite outputs (a = -inf)"), "{msg}");
+    assert_eq!(i.time(), 0.0, "the FMU time does not advance");
+    assert_eq!(i.state(), ModelState::Error);
+}
+
 /// The exported C ABI, through an `export_fmi2!` expansion with mangled names and the
 /// Rust logger callback of `dynlib` (reads the "%s" vararg on these platforms).
 #[cfg(all(unix, any(target_arch = "x86_64", all(target_arch = "aarch64", not(target_vendor = "apple")))))]

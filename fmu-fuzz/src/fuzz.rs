@@ -26,7 +26,7 @@
 //! categories is on; a status outside `fmi2OK..fmi2Fatal` (or `fmi2Pending`) is returned; a
 //! call that the FMI 2.0 state table forbids in the current state does not return
 //! `fmi2Error`; a `fmi2DoStep` with invalid arguments does not return `fmi2Error`; an
-//! `fmi2OK` Real read returns a non-finite value; after an `fmi2OK` step the last successful
+//! `fmi2OK` Real read returns a non-finite value (outside the Error state); after an `fmi2OK` step the last successful
 //! time is not `tc + h`; an `fmi2SetFMUstate` of a saved (or serialised and deserialised)
 //! state does not reproduce the outputs saved with it bit for bit; an invalid
 //! `fmi2Instantiate` returns an instance or logs nothing; a foreign state is accepted.
@@ -1278,6 +1278,10 @@ impl Seq<'_> {
     }
 
     fn check_finite(&mut self, vrs: &[u32], vals: &[f64]) {
+        // In the Error state values are readable for diagnosis only; the error was reported.
+        if self.shadow == Some(ModelState::Error) {
+            return;
+        }
         if let Some(k) = vals.iter().position(|x| !x.is_finite()) {
             self.violation(format!(
                 "fmi2GetReal returned fmi2OK with vr {} = {} (state {:?})",

@@ -205,3 +205,46 @@ fn lever_reaching_a_stop_is_flagged() {
     }
     assert!(flagged, "lever.at_stop never set");
 }
+
+/// Regression (found by the fuzzer): an absurd but finite vessel input (1e308, e.g. an
+/// uninitialised variable of a master) gave fmi2OK with NaN outputs; it must be refused or
+/// reported as fmi2Error with a message, at initialisation and between steps.
+#[test]
+fn absurd_vessel_input_is_reported_never_nan_with_ok() {
+    use efhc::fmi2::dynlib::Fmi2Slave;
+    use efhc::fmi2::{Causality, VarType};
+    let (lib, desc) = common::load();
+    let outs = desc.vrs(VarType::Real, Causality::Output);
+    let vr = desc.real_vr("vessel.angular_acceleration.z");
+    for before_init in [true, false] {
+        let slave = Fmi2Slave::instantiate(&lib, "absurd", &desc.guid, None, true, false).unwrap();
+        // forward Warning/Discard messages too (Error ones always are)
+        assert_eq!(slave.set_debug_logging(true, &["logStatusWarning", "logStatusDiscard", "logStatusError"]), fmi2OK);
+        assert_eq!(slave.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(slave.enter_initialization_mode(), fmi2OK);
+        let mut statuses = Vec::new();
+        if before_init {
+            statuses.push(slave.set_real(&[vr], &[f64::MAX]));
+            statuses.push(slave.exit_initialization_mode());
+        } else {
+            assert_eq!(slave.exit_initialization_mode(), fmi2OK);
+            statuses.push(slave.set_real(&[vr], &[f64::MAX]));
+            statuses.push(slave.do_step(0.0, 0.1));
+        }
+        let log = slave.take_log();
+        if statuses.iter().all(|&s| s == fmi2OK) {
+            let v = slave.get_real(&outs).expect("outputs");
+            let bad: Vec<u32> = outs.iter().zip(&v).filter(|(_, x)| !x.is_finite()).map(|(vr, _)| *vr).collect();
+            assert!(bad.is_empty(), "fmi2OK with non-finite outputs {bad:?} (input set before init: {before_init})");
+        } else {
+            let s = statuses.iter().copied().find(|&s| s != fmi2OK).unwrap();
+            assert!(s == fmi2Error || s == fmi2Discard, "{}", s.name());
+            assert!(log.iter().any(|r| r.status == s && !r.message.is_empty()), "{} without a message", s.name());
+            println!(
+                "absurd input (before init: {before_init}): {} {}",
+                s.name(),
+                log.last().map_or("", |r| r.message.as_str())
+            );
+        }
+    }
+}

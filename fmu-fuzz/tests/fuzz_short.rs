@@ -13,10 +13,6 @@ use std::time::Duration;
 /// reproduces each.
 const KNOWN_FMU_BUGS: &[(&str, &str)] = &[
     (
-        "fmi2GetReal returned fmi2OK with vr",
-        "known_bugs::huge_initial_input_gives_nan_outputs_with_ok: non-finite outputs after fmi2OK",
-    ),
-    (
         "fmi2SetFMUstate of a saved state: output",
         "known_bugs::fmu_state_restore_after_reinitialisation_with_other_parameters",
     ),

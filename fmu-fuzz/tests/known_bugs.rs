@@ -15,25 +15,6 @@ fn init(slave: &Fmi2Slave) {
 }
 
 #[test]
-#[ignore = "src/fmu.rs: a huge (finite) vessel input is accepted and fmi2ExitInitializationMode/fmi2DoStep return fmi2OK with NaN outputs"]
-fn huge_initial_input_gives_nan_outputs_with_ok() {
-    let (lib, desc) = common::load();
-    let slave = Fmi2Slave::instantiate(&lib, "nan", &desc.guid, None, false, false).unwrap();
-    init(&slave);
-    let vr = desc.real_vr("vessel.angular_acceleration.z");
-    assert_eq!(slave.set_real(&[vr], &[f64::MAX]), fmi2OK);
-    let s = slave.exit_initialization_mode();
-    let outs = desc.vrs(VarType::Real, Causality::Output);
-    if s == fmi2OK {
-        let v = slave.get_real(&outs).expect("outputs readable");
-        let bad: Vec<(u32, f64)> = outs.iter().copied().zip(v).filter(|(_, x)| !x.is_finite()).collect();
-        assert!(bad.is_empty(), "fmi2OK but non-finite outputs {bad:?}");
-    } else {
-        assert!(!slave.take_log().is_empty(), "a refusal comes with a message");
-    }
-}
-
-#[test]
 #[ignore = "src/fmu.rs EfhcModel::restore: a state saved before fmi2Reset is restored into a simulation built with other fixed parameters"]
 fn fmu_state_restore_after_reinitialisation_with_other_parameters() {
     let (lib, desc) = common::load();

@@ -131,21 +131,7 @@ fn reseal(b: &[u8], payload: &[u8]) -> Vec<u8> {
 #[test]
 fn mutated_serialised_states_are_refused_or_leave_a_usable_instance() {
     let nan_with_ok = state_mutations(false);
-    if !nan_with_ok.is_empty() {
-        println!(
-            "{} accepted mutated states gave fmi2OK with non-finite outputs after a step (known bug, see \
-             accepted_mutated_states_never_give_non_finite_outputs_with_ok), e.g. {:?}",
-            nan_with_ok.len(),
-            &nan_with_ok[..nan_with_ok.len().min(3)]
-        );
-    }
-}
-
-#[test]
-#[ignore = "src/fmu.rs: a deserialised state with extreme numbers (e.g. 1e308) is accepted and the next fmi2DoStep returns fmi2OK with non-finite outputs"]
-fn accepted_mutated_states_never_give_non_finite_outputs_with_ok() {
-    let nan_with_ok = state_mutations(true);
-    assert!(nan_with_ok.is_empty(), "{nan_with_ok:?}");
+    assert!(nan_with_ok.is_empty(), "fmi2OK with non-finite outputs after accepted mutated states: {nan_with_ok:?}");
 }
 
 /// Runs 3,000 state mutations; panics on a panic, a missing message, a fatal restore;

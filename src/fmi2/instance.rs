@@ -96,6 +96,8 @@ pub struct Instance<M: FmuModel> {
     state: ModelState,
     layer: LayerState,
     index: HashMap<(VarType, u32), usize>,
+    /// Value references of the Real outputs, checked for finiteness after every step.
+    real_outputs: Vec<u32>,
     strings: Vec<CString>,
     guid: String,
 }
@@ -191,12 +193,19 @@ impl<M: FmuModel> Instance<M> {
             logger.error(&format!("{f}: the model's variable table is invalid: {}", errors.join("; ")));
             return None;
         }
+        let real_outputs: Vec<u32> = model
+            .variables()
+            .iter()
+            .filter(|v| v.var_type == VarType::Real && v.causality == Causality::Output)
+            .map(|v| v.value_reference)
+            .collect();
         logger.info(LOG_CALL, &format!("{f}: instance '{instance_name}' created"));
         Some(Box::new(Instance {
             model,
             logger,
             state: ModelState::Instantiated,
             layer: LayerState::default(),
+            real_outputs,
             index,
             strings: Vec::new(),
             guid,
@@ -317,10 +326,37 @@ impl<M: FmuModel> Instance<M> {
         })
     }
 
+    /// The Real outputs that are not finite now (`name = value`, at most five), if any.
+    /// A model must never report `fmi2OK` with such outputs; the layer turns them into
+    /// `fmi2Error` after initialisation and after every step.
+    fn non_finite_outputs(&self) -> Option<String> {
+        let bad: Vec<String> = self
+            .real_outputs
+            .iter()
+            .map(|&vr| (vr, self.model.get_real(vr)))
+            .filter(|(_, x)| !x.is_finite())
+            .map(|(vr, x)| {
+                let name = self.variable(VarType::Real, vr).map_or("?", |v| v.name.as_str());
+                format!("{name} = {x}")
+            })
+            .collect();
+        if bad.is_empty() {
+            None
+        } else {
+            let more = if bad.len() > 5 { format!(" and {} more", bad.len() - 5) } else { String::new() };
+            Some(format!("{}{more}", bad[..bad.len().min(5)].join(", ")))
+        }
+    }
+
     /// `fmi2ExitInitializationMode`.
     pub fn exit_initialization_mode(&mut self) -> fmi2Status {
         self.call(FmiFunction::ExitInitializationMode, |this| {
             this.model.exit_initialization_mode(&mut this.logger)?;
+            if let Some(bad) = this.non_finite_outputs() {
+                return Err(format!(
+                    "the initial outputs are not finite ({bad}); check the inputs and parameters set before"
+                ));
+            }
             this.layer.last_successful_time = this.layer.time;
             this.state = ModelState::StepComplete;
             Ok(fmi2OK)
@@ -682,6 +718,12 @@ impl<M: FmuModel> Instance<M> {
             let step = if tc == time { h } else { (tc - time) + h };
             match this.model.do_step(time, step, &mut this.logger) {
                 StepOutcome::Ok => {
+                    if let Some(bad) = this.non_finite_outputs() {
+                        return Err(format!(
+                            "the step to t = {target:?} gave non-finite outputs ({bad}); check the inputs, restore \
+                             a saved FMU state or reset"
+                        ));
+                    }
                     this.layer.time = target;
                     this.layer.last_successful_time = target;
                     this.state = ModelState::StepComplete;
