@@ -13,6 +13,7 @@ use crate::mechanism::ModelOptions;
 use crate::rig::{LineRole, Rig, WireRole};
 use crate::simulation::{EvolvingState, Observation, Simulation, SimulationConfig};
 use crate::vessel::VesselMotion;
+use crate::winch::{WinchModel, WinchSettings};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -72,6 +73,8 @@ enum Output {
     Performance,
     LossesForce,
     LossesEnergy,
+    CtwElectricalPower,
+    CtwSaturated,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -104,6 +107,88 @@ enum Param {
     LossesMuBearing,
     LossesQSeal,
     LossesBeta,
+    WinchModel,
+    WinchReal(WinchReal),
+}
+
+/// The real winch's real-valued parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum WinchReal {
+    DrumRadius,
+    DrumInertia,
+    LineEa,
+    Kp,
+    Ki,
+    MaxForce,
+    MaxSpeed,
+    MaxPower,
+    Efficiency,
+}
+
+impl WinchReal {
+    const ALL: [WinchReal; 9] = [
+        WinchReal::DrumRadius,
+        WinchReal::DrumInertia,
+        WinchReal::LineEa,
+        WinchReal::Kp,
+        WinchReal::Ki,
+        WinchReal::MaxForce,
+        WinchReal::MaxSpeed,
+        WinchReal::MaxPower,
+        WinchReal::Efficiency,
+    ];
+
+    /// Name, unit, description.
+    fn describe(self) -> (&'static str, &'static str, &'static str) {
+        match self {
+            WinchReal::DrumRadius => ("ctw.drum_radius", "m", "real winch: drum radius (the line's running radius)"),
+            WinchReal::DrumInertia => {
+                ("ctw.drum_inertia", "kg.m2", "real winch: drum, gearbox and motors' inertia reflected to the drum")
+            }
+            WinchReal::LineEa => ("ctw.line_EA", "N", "real winch: axial stiffness of the line from drum to lever"),
+            WinchReal::Kp => ("ctw.kp", "1", "real winch: proportional gain of the tension controller"),
+            WinchReal::Ki => ("ctw.ki", "1/s", "real winch: integral gain of the tension controller"),
+            WinchReal::MaxForce => {
+                ("ctw.max_force", "N", "real winch: largest motor force at the drum (torque limit / radius)")
+            }
+            WinchReal::MaxSpeed => ("ctw.max_speed", "m/s", "real winch: largest line speed"),
+            WinchReal::MaxPower => ("ctw.max_power", "W", "real winch: largest drive power, motoring or regenerating"),
+            WinchReal::Efficiency => ("ctw.efficiency", "1", "real winch: efficiency of motor, converter and gearbox"),
+        }
+    }
+
+    fn get(self, w: &WinchSettings) -> f64 {
+        match self {
+            WinchReal::DrumRadius => w.drum_radius_m,
+            WinchReal::DrumInertia => w.drum_inertia_kgm2,
+            WinchReal::LineEa => w.line_ea_n,
+            WinchReal::Kp => w.kp,
+            WinchReal::Ki => w.ki_per_s,
+            WinchReal::MaxForce => w.max_force_n,
+            WinchReal::MaxSpeed => w.max_speed_mps,
+            WinchReal::MaxPower => w.max_power_w,
+            WinchReal::Efficiency => w.efficiency,
+        }
+    }
+
+    fn set(self, w: &mut WinchSettings, v: f64) {
+        match self {
+            WinchReal::DrumRadius => w.drum_radius_m = v,
+            WinchReal::DrumInertia => w.drum_inertia_kgm2 = v,
+            WinchReal::LineEa => w.line_ea_n = v,
+            WinchReal::Kp => w.kp = v,
+            WinchReal::Ki => w.ki_per_s = v,
+            WinchReal::MaxForce => w.max_force_n = v,
+            WinchReal::MaxSpeed => w.max_speed_mps = v,
+            WinchReal::MaxPower => w.max_power_w = v,
+            WinchReal::Efficiency => w.efficiency = v,
+        }
+    }
+
+    /// Whether the value must be strictly positive (else non-negative); the efficiency is checked apart.
+    fn positive(self) -> bool {
+        !matches!(self, WinchReal::Kp | WinchReal::Ki)
+    }
 }
 
 const INPUT_NAMES: [&str; 18] = [
@@ -196,6 +281,51 @@ pub struct Params {
     pub losses_q_seal: f64,
     /// Smoothing slope, s/m.
     pub losses_beta: f64,
+    /// The winch: ideal or real, and the real winch's parameters.
+    #[serde(with = "winch_serde")]
+    pub winch: WinchSettings,
+}
+
+/// Serde for [`WinchSettings`] (kept out of the physics core): the model as 0/1 and the parameters in order.
+mod winch_serde {
+    use crate::winch::{WinchModel, WinchSettings};
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(w: &WinchSettings, s: S) -> Result<S::Ok, S::Error> {
+        let model = (w.model == WinchModel::Real) as u8;
+        let p = [
+            w.drum_radius_m,
+            w.drum_inertia_kgm2,
+            w.line_ea_n,
+            w.line_damping_s,
+            w.drum_friction_nspm,
+            w.kp,
+            w.ki_per_s,
+            w.max_force_n,
+            w.max_speed_mps,
+            w.max_power_w,
+            w.efficiency,
+        ];
+        (model, p).serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<WinchSettings, D::Error> {
+        let (model, p): (u8, [f64; 11]) = Deserialize::deserialize(d)?;
+        Ok(WinchSettings {
+            model: if model == 1 { WinchModel::Real } else { WinchModel::Ideal },
+            drum_radius_m: p[0],
+            drum_inertia_kgm2: p[1],
+            line_ea_n: p[2],
+            line_damping_s: p[3],
+            drum_friction_nspm: p[4],
+            kp: p[5],
+            ki_per_s: p[6],
+            max_force_n: p[7],
+            max_speed_mps: p[8],
+            max_power_w: p[9],
+            efficiency: p[10],
+        })
+    }
 }
 
 impl Params {
@@ -245,6 +375,7 @@ impl Params {
             losses_mu_bearing: feyrer.as_ref().map(|f| f.mu_bearing).unwrap_or(0.0),
             losses_q_seal: feyrer.as_ref().map(|f| f.q_seal).unwrap_or(0.0),
             losses_beta: losses.beta_s_per_m,
+            winch: WinchSettings::default(),
         };
         // the default CTW tension is the statics' answer for the default parameters
         if let Ok(r) = p.apply(rig) {
@@ -342,6 +473,12 @@ impl Params {
                 self.losses_evaluation
             ));
         }
+        for wr in WinchReal::ALL {
+            check(wr.describe().0, wr.get(&self.winch), wr.positive())?;
+        }
+        if self.winch.efficiency > 1.0 {
+            return Err(format!("ctw.efficiency = {} is not allowed: it must be within 0..1", self.winch.efficiency));
+        }
         check("losses.c0", self.losses_c0, false)?;
         check("losses.c1", self.losses_c1, false)?;
         check("losses.mu_bearing", self.losses_mu_bearing, false)?;
@@ -366,7 +503,7 @@ impl Params {
 
     fn config(&self) -> SimulationConfig {
         SimulationConfig {
-            model: ModelOptions { sheave_dofs: self.sheave_dofs, ..ModelOptions::default() },
+            model: ModelOptions { sheave_dofs: self.sheave_dofs, winch: self.winch, ..ModelOptions::default() },
             solver: SolverSettings { max_step: self.max_step, rho_inf: self.rho_inf, ..SolverSettings::default() },
             engaged: self.engaged,
             stats_start_time: self.stats_start_time,
@@ -478,6 +615,12 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
             "total wire-sheave loss force on the hoist wire now: the sum of its sheaves' losses, each signed by the direction the wire runs",
         ),
         ("losses.energy", Output::LossesEnergy, "J", "energy dissipated by all wire-sheave losses since initialisation"),
+        (
+            "ctw.electrical_power",
+            Output::CtwElectricalPower,
+            "W",
+            "electrical power the winch drive draws (positive) or feeds back (negative), with ctw.efficiency; the mechanical power for the ideal winch",
+        ),
     ];
     for (vr, (name, o, unit, desc)) in (100u32..).zip(outs) {
         vars.push(real(name, vr, C::Output, V::Continuous, unit, desc));
@@ -495,6 +638,10 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
             slots.push(Slot::Out(Output::EfSlackCount));
         }
     }
+    vars.push(Variable::boolean("ctw.saturated", 5, C::Output, V::Discrete).with_description(
+        "a drive limit of the real winch (force, speed, power) binds now: the tension deviates from its setpoint",
+    ));
+    slots.push(Slot::Out(Output::CtwSaturated));
     let fixed = |name: &str, vr: u32, val: f64, unit: &str, desc: &str| {
         real(name, vr, C::Parameter, V::Fixed, unit, desc).with_initial(Initial::Exact).with_start(Start::Real(val))
     };
@@ -571,7 +718,19 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
         (fixed("losses.mu_bearing", 219, p.losses_mu_bearing, "1", "sheave bearing friction coefficient"), Param::LossesMuBearing),
         (fixed("losses.q_seal", 220, p.losses_q_seal, "N/mm", "sheave seal friction per unit length"), Param::LossesQSeal),
         (fixed("losses.beta", 221, p.losses_beta, "s/m", "slope of the smoothed sign tanh(beta v / 2) of the losses"), Param::LossesBeta),
+        (
+            Variable::integer("ctw.winch_model", 3, C::Parameter, V::Fixed)
+                .with_initial(Initial::Exact)
+                .with_start(Start::Integer(0))
+                .with_description("0: ideal winch, a constant force (the thesis); 1: real winch, drum, line spring, PI tension control and drive limits"),
+            Param::WinchModel,
+        ),
     ];
+    let mut params = params;
+    for (vr, wr) in (222u32..).zip(WinchReal::ALL) {
+        let (name, unit, desc) = wr.describe();
+        params.push((fixed(name, vr, wr.get(&p.winch), unit, desc), Param::WinchReal(wr)));
+    }
     for (v, s) in params {
         vars.push(v);
         slots.push(Slot::Par(s));
@@ -629,6 +788,13 @@ pub struct EfhcModel {
     start_time: f64,
     sim: Option<Simulation>,
     obs: Observation,
+    /// The parameters the simulation was built with.
+    built_params: Option<Params>,
+}
+
+/// The parameters that fix the simulation's structure and statics (the tunable ones blanked).
+fn fixed_part(p: &Params) -> Params {
+    Params { ctw_tension: 0.0, engaged: true, stats_start_time: 0.0, ..p.clone() }
 }
 
 fn motion_of(u: &[f64; 18]) -> VesselMotion {
@@ -660,6 +826,7 @@ impl EfhcModel {
             start_time: 0.0,
             sim: None,
             obs: Observation::default(),
+            built_params: None,
         }
     }
 
@@ -683,6 +850,7 @@ impl EfhcModel {
         let sim = Simulation::new(&rig, &self.params.config(), self.start_time, &motion).map_err(|e| e.to_string())?;
         self.initial_inputs = self.inputs;
         self.sim = Some(sim);
+        self.built_params = Some(self.params.clone());
         self.refresh();
         Ok(())
     }
@@ -724,6 +892,8 @@ impl EfhcModel {
             Output::Performance => b.performance,
             Output::LossesForce => b.losses_force_n,
             Output::LossesEnergy => b.losses_energy_j,
+            Output::CtwElectricalPower => b.ctw_electrical_power_w,
+            Output::CtwSaturated => b.ctw_saturated as u8 as f64,
         }
     }
 
@@ -752,6 +922,7 @@ impl EfhcModel {
             Param::LossesMuBearing => q.losses_mu_bearing,
             Param::LossesQSeal => q.losses_q_seal,
             Param::LossesBeta => q.losses_beta,
+            Param::WinchReal(w) => w.get(&q.winch),
             _ => f64::NAN,
         }
     }
@@ -802,6 +973,7 @@ impl FmuModel for EfhcModel {
         u.push(Unit::si("N/mm2", [1, -1, -2, 0, 0, 0, 0, 0]).with_factor(1e6));
         u.push(Unit::si("N/mm", [1, 0, -2, 0, 0, 0, 0, 0]).with_factor(1e3));
         u.push(Unit::si("s/m", [0, -1, 1, 0, 0, 0, 0, 0]));
+        u.push(Unit::si("1/s", [0, 0, -1, 0, 0, 0, 0, 0]));
         u
     }
 
@@ -837,6 +1009,7 @@ impl FmuModel for EfhcModel {
             Slot::Out(Output::EfSlackCount) => self.obs.ef_slack_count.min(i32::MAX as u64) as i32,
             Slot::Par(Param::CtwMode) => self.params.ctw_mode,
             Slot::Par(Param::LossesEvaluation) => self.params.losses_evaluation,
+            Slot::Par(Param::WinchModel) => (self.params.winch.model == WinchModel::Real) as i32,
             s => unreachable!("integer slot {s:?}"),
         }
     }
@@ -844,6 +1017,7 @@ impl FmuModel for EfhcModel {
     fn get_boolean(&self, vr: u32) -> bool {
         match self.slot(vr, crate::fmi2::variables::VarType::Boolean) {
             Slot::Out(Output::EfSlack) => self.obs.ef_slack,
+            Slot::Out(Output::CtwSaturated) => self.obs.ctw_saturated,
             Slot::Par(Param::SheaveDofs) => self.params.sheave_dofs,
             Slot::Par(Param::Engaged) => self.params.engaged,
             Slot::Par(Param::RatesFromPose) => self.params.rates_from_pose,
@@ -885,6 +1059,7 @@ impl FmuModel for EfhcModel {
                     Param::LossesMuBearing => next.losses_mu_bearing = value,
                     Param::LossesQSeal => next.losses_q_seal = value,
                     Param::LossesBeta => next.losses_beta = value,
+                    Param::WinchReal(w) => w.set(&mut next.winch, value),
                     _ => unreachable!("real parameter"),
                 }
                 // validate against the rig with the other parameters as they are
@@ -923,6 +1098,13 @@ impl FmuModel for EfhcModel {
             Slot::Par(Param::LossesEvaluation) if value == 0 || value == 1 => {
                 self.params.losses_evaluation = value;
                 Ok(())
+            }
+            Slot::Par(Param::WinchModel) if value == 0 || value == 1 => {
+                self.params.winch.model = if value == 1 { WinchModel::Real } else { WinchModel::Ideal };
+                Ok(())
+            }
+            Slot::Par(Param::WinchModel) => {
+                Err(format!("ctw.winch_model = {value} refused: 0 (ideal winch) or 1 (real winch)"))
             }
             Slot::Par(Param::LossesEvaluation) => Err(format!(
                 "losses.evaluation = {value} refused: 0 (instantaneous tension) or 1 (static tension, thesis eq. 4.16)"
@@ -1049,7 +1231,8 @@ impl FmuModel for EfhcModel {
                 self.inputs = s.initial_inputs;
                 let same =
                     self.sim.as_ref().map(|sim| sim.evolving_state().state.q.len() == e.state.q.len()).unwrap_or(false)
-                        && self.initial_inputs == s.initial_inputs;
+                        && self.initial_inputs == s.initial_inputs
+                        && self.built_params.as_ref().map(fixed_part) == Some(fixed_part(&s.params));
                 if !same && self.build().is_err() {
                     self.sim = None;
                     return;

@@ -17,4 +17,5 @@ pub mod rig;
 pub mod sea;
 pub mod simulation;
 pub mod vessel;
+pub mod winch;
 pub mod wire;

@@ -17,6 +17,7 @@ use crate::linalg::DenseLu;
 use crate::losses::{smoothed_sign, FeyrerSheave, LossEvaluation, LossSettings};
 use crate::rig::{Body, LineRole, PointRef, Rig, RigError, WireRole};
 use crate::vessel::{VesselFrame, VesselMotion};
+use crate::winch::{MotorForce, WinchModel, WinchSettings};
 use crate::wire::{span_tension, strain_energy_j, unstretched_length_m};
 use nalgebra::Vector3;
 use std::fmt;
@@ -38,11 +39,17 @@ pub struct ModelOptions {
     pub sheave_dofs: bool,
     /// Summation rule for the equivalent inertia.
     pub equivalent_inertia: EquivalentInertia,
+    /// The constant-tension winch: ideal (constant force) or real (adds the drum's payout as a dof).
+    pub winch: WinchSettings,
 }
 
 impl Default for ModelOptions {
     fn default() -> Self {
-        ModelOptions { sheave_dofs: true, equivalent_inertia: EquivalentInertia::Thesis }
+        ModelOptions {
+            sheave_dofs: true,
+            equivalent_inertia: EquivalentInertia::Thesis,
+            winch: WinchSettings::default(),
+        }
     }
 }
 
@@ -165,6 +172,34 @@ struct LeverModel {
     cog: f64,
 }
 
+/// The real constant-tension winch on one line: drum payout dof, line spring, controller state.
+#[derive(Debug, Clone)]
+pub struct RealWinch {
+    /// Index of the line in [`Mechanism::lines`] whose tension is the setpoint.
+    pub line: usize,
+    /// Index of the drum payout in `q` (m, positive paying out).
+    pub dof: usize,
+    /// Settings.
+    pub settings: WinchSettings,
+    /// Line stiffness EA / l0, N/m (set by the statics).
+    pub k: f64,
+    /// Line damping, N s/m.
+    pub c: f64,
+    /// Unstretched line length at zero payout, m (set by the statics).
+    pub l0: f64,
+    /// Controller integral, N.
+    pub integral_n: f64,
+}
+
+/// The real winch's state at the last evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WinchEvaluation {
+    /// Line tension, N.
+    pub tension_n: f64,
+    /// Motor force and its sensitivities.
+    pub motor: MotorForce,
+}
+
 /// The wire-sheave loss of one sheave and where it acts.
 #[derive(Debug, Clone)]
 pub struct SheaveLoss {
@@ -227,6 +262,8 @@ pub struct Workspace {
     pub loss_power_w: f64,
     /// Power dissipated by the wires' damping at the last evaluation, W.
     pub damping_power_w: f64,
+    /// The real winch at the last evaluation.
+    pub winch: WinchEvaluation,
 }
 
 /// A sparse gradient with at most four entries.
@@ -292,6 +329,8 @@ pub struct Mechanism {
     pub sheave_losses: Vec<SheaveLoss>,
     /// How the losses are evaluated (on, off, factor, smoothing).
     pub loss_settings: LossSettings,
+    /// The real winch, if the options ask for one and the rig has a CTW line.
+    pub real_winch: Option<RealWinch>,
 }
 
 /// The solution of the initial equilibrium.
@@ -595,7 +634,7 @@ impl Mechanism {
                 }
             }
         }
-        let lines = rig
+        let lines: Vec<Line> = rig
             .lines
             .iter()
             .enumerate()
@@ -607,6 +646,23 @@ impl Mechanism {
                 tension_n: l.tension.unwrap_or(0.0),
             })
             .collect();
+        let real_winch = if options.winch.model == WinchModel::Real {
+            lines.iter().position(|l: &Line| l.role == LineRole::Ctw).map(|line| {
+                let m = options.winch.drum_mass_kg();
+                mass.push(m);
+                RealWinch {
+                    line,
+                    dof: mass.len() - 1,
+                    settings: options.winch,
+                    k: 0.0,
+                    c: 0.0,
+                    l0: 0.0,
+                    integral_n: 0.0,
+                }
+            })
+        } else {
+            None
+        };
         let sheave_losses = Mechanism::build_losses(rig, &points, lever.as_ref(), design_angle, &spans, &runs, blocks)?;
         let n_points = points.len();
         Ok(Mechanism {
@@ -632,6 +688,7 @@ impl Mechanism {
             sheave_losses,
             // off until a simulation sets them: the structure (and the block derivation) is loss-free
             loss_settings: LossSettings { enabled: false, ..LossSettings::default() },
+            real_winch,
         })
     }
 
@@ -801,6 +858,7 @@ impl Mechanism {
             loss_force_n: vec![0.0; self.rig.wires.len()],
             loss_power_w: 0.0,
             damping_power_w: 0.0,
+            winch: WinchEvaluation::default(),
         }
     }
 
@@ -965,6 +1023,10 @@ impl Mechanism {
             let len = d.norm();
             ws.line_length[li] = len;
             let u = d / len;
+            if let Some(w) = self.real_winch.as_ref().filter(|w| w.line == li) {
+                self.add_real_winch(ws, w, line, u, len, q, v, f, &mut jac);
+                continue;
+            }
             if let Some(da) = ws.dof[line.attach] {
                 f[da] += line.tension_n * u.dot(&ws.dp[line.attach]);
                 if let Some((kk, _)) = jac.as_mut() {
@@ -1038,6 +1100,55 @@ impl Mechanism {
         }
     }
 
+    /// The real winch's line spring and motor: the line from the lever point to the drum (at the fairlead) with
+    /// unstretched length `l0 + s`, and on the drum `T - F_m - b s'`.
+    #[allow(clippy::too_many_arguments)]
+    fn add_real_winch(
+        &self,
+        ws: &mut Workspace,
+        w: &RealWinch,
+        line: &Line,
+        u: Vector3<f64>,
+        len: f64,
+        q: &[f64],
+        v: &[f64],
+        f: &mut [f64],
+        jac: &mut Option<(&mut [f64], &mut [f64])>,
+    ) {
+        let n = self.dofs();
+        let s = w.dof;
+        let rate = u.dot(&(ws.vel[line.fairlead] - ws.vel[line.attach]));
+        let st = span_tension(w.k, w.c, len - w.l0 - q[s], rate - v[s]);
+        let t = st.tension_n;
+        let motor = w.settings.motor_force(t, v[s], line.tension_n, w.integral_n);
+        ws.winch = WinchEvaluation { tension_n: t, motor };
+        // gradient of the elongation: lever (through the attachment point) and payout
+        let mut g = Grad::default();
+        if let Some(da) = ws.dof[line.attach] {
+            g.add(da, -u.dot(&ws.dp[line.attach]));
+        }
+        g.add(s, -1.0);
+        for a in 0..g.n {
+            f[g.idx[a]] -= t * g.val[a];
+        }
+        f[s] -= motor.force_n + w.settings.drum_friction_nspm * v[s];
+        if let Some((kk, cc)) = jac.as_mut() {
+            for a in 0..g.n {
+                for b in 0..g.n {
+                    kk[g.idx[a] * n + g.idx[b]] += st.d_elongation * g.val[a] * g.val[b];
+                    cc[g.idx[a] * n + g.idx[b]] += st.d_rate * g.val[a] * g.val[b];
+                }
+                // the motor force through the measured tension
+                kk[s * n + g.idx[a]] += motor.d_tension * st.d_elongation * g.val[a];
+                cc[s * n + g.idx[a]] += motor.d_tension * st.d_rate * g.val[a];
+            }
+            cc[s * n + s] += motor.d_speed + w.settings.drum_friction_nspm;
+            if ws.dof[line.attach].is_some() && t > 0.0 {
+                self.add_segment_hessian(ws, line.attach, line.fairlead, u, len, t, kk, n);
+            }
+        }
+    }
+
     /// Loss of each sheave at a given tension of its wire (a `LossParts` per [`SheaveLoss`]), N.
     pub fn sheave_loss_parts(&self, wire_tension_n: &[f64]) -> Vec<crate::losses::LossParts> {
         self.sheave_losses.iter().map(|sl| sl.feyrer.parts(wire_tension_n[sl.wire])).collect()
@@ -1085,7 +1196,14 @@ impl Mechanism {
             en.strain_j += strain_energy_j(sp.k, ws.span_elongation[spi]);
         }
         for (li, line) in self.lines.iter().enumerate() {
-            en.lines_j += line.tension_n * ws.line_length[li];
+            match self.real_winch.as_ref().filter(|w| w.line == li) {
+                // the real winch: its line's strain energy and the drum's kinetic energy
+                Some(w) => {
+                    en.strain_j += strain_energy_j(w.k, ws.line_length[li] - w.l0 - q[w.dof]);
+                    en.kinetic_j += 0.5 * self.mass[w.dof] * v[w.dof] * v[w.dof];
+                }
+                None => en.lines_j += line.tension_n * ws.line_length[li],
+            }
         }
         for r in &self.runs {
             en.kinetic_j += 0.5 * r.mass * v[r.dof] * v[r.dof];
@@ -1314,6 +1432,14 @@ impl Mechanism {
         self.static_tensions = wire_tensions.clone();
         for sl in self.sheave_losses.iter_mut() {
             sl.static_loss_n = sl.feyrer.loss_n(wire_tensions[sl.wire]);
+        }
+        if let Some(w) = self.real_winch.as_mut() {
+            let line = &self.lines[w.line];
+            let len = (ws.pos[line.fairlead] - ws.pos[line.attach]).norm();
+            w.l0 = unstretched_length_m(w.settings.line_ea_n, len, line_tensions[w.line]);
+            w.k = w.settings.line_ea_n / w.l0;
+            w.c = w.settings.line_damping_s * w.k;
+            w.integral_n = 0.0;
         }
         Ok(StaticSolution {
             wire_tensions_n: wire_tensions,

@@ -117,6 +117,27 @@ pub struct Monitors {
     pub vessel_work_j: f64,
     /// Time and powers (loss, damping, vessel) at the last accepted step, for the trapezoidal sums.
     last_power: Option<(f64, f64, f64, f64)>,
+    /// The real winch's controller integral, N.
+    #[serde(default)]
+    pub winch_integral_n: f64,
+    /// Whether a drive limit of the real winch bound at the last accepted step.
+    #[serde(default)]
+    pub winch_saturated: bool,
+    /// Accepted steps at which a drive limit bound.
+    #[serde(default)]
+    pub winch_saturated_steps: u64,
+    /// Accepted steps in all.
+    #[serde(default)]
+    pub steps: u64,
+    /// Statistics of the CTW line tension.
+    #[serde(default)]
+    pub ctw_tension: RunningStats,
+    /// Statistics of the real winch's electrical power.
+    #[serde(default)]
+    pub ctw_power: RunningStats,
+    /// Largest electrical power of the real winch, W.
+    #[serde(default)]
+    pub ctw_peak_power_w: f64,
 }
 
 /// Everything that evolves, apart from the integrator state (kept separately so it can be borrowed).
@@ -164,6 +185,7 @@ impl SecondOrderSystem for Plant {
         self.mech.evaluate(&mut self.ws, &frame, q, v, f, jac);
     }
     fn accepted(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        self.update_winch_controller(t, v);
         self.account_energy(t, q, v);
         // slack from the last (converged) force evaluation inside the step
         if let Some(r) = self.ef_spans.clone() {
@@ -194,6 +216,32 @@ impl SecondOrderSystem for Plant {
 }
 
 impl Plant {
+    /// The real winch's digital PI controller: integrate the tension error over the accepted step (frozen while
+    /// a drive limit binds), and record saturation and the winch statistics.
+    fn update_winch_controller(&mut self, t: f64, v: &[f64]) {
+        let t_prev = self.monitors.last_power.map(|p| p.0).unwrap_or(t);
+        self.monitors.steps += 1;
+        let Some(w) = self.mech.real_winch.as_mut() else { return };
+        let ev = self.ws.winch;
+        let setpoint = self.mech.lines[w.line].tension_n;
+        // the motor at the accepted state (the last evaluation may be a Newton iterate's)
+        let motor = w.settings.motor_force(ev.tension_n, v[w.dof], setpoint, w.integral_n);
+        let ev = crate::mechanism::WinchEvaluation { tension_n: ev.tension_n, motor };
+        if !ev.motor.saturated {
+            w.integral_n += w.settings.ki_per_s * (setpoint - ev.tension_n) * (t - t_prev);
+        }
+        let m = &mut self.monitors;
+        m.winch_integral_n = w.integral_n;
+        m.winch_saturated = ev.motor.saturated;
+        m.winch_saturated_steps += ev.motor.saturated as u64;
+        if t >= self.stats_start_time {
+            let p_el = w.settings.electrical_power_w(-ev.motor.force_n * v[w.dof]);
+            m.ctw_tension.add(t, ev.tension_n);
+            m.ctw_power.add(t, p_el);
+            m.ctw_peak_power_w = m.ctw_peak_power_w.max(p_el);
+        }
+    }
+
     /// Trapezoidal sums of the dissipated powers (from the last, converged evaluation) and, with the audit on,
     /// of the vessel's power `-(F . v_o + M . omega)` from the vessel load.
     fn account_energy(&mut self, t: f64, q: &[f64], v: &[f64]) {
@@ -269,6 +317,10 @@ pub struct Observation {
     pub ctw_speed_mps: f64,
     /// Mechanical power the winch delivers to the line (positive when hauling in against the tension), W.
     pub ctw_power_w: f64,
+    /// Electrical power of the real winch's drive (positive drawn), W; for the ideal winch the mechanical power.
+    pub ctw_electrical_power_w: f64,
+    /// A drive limit of the real winch binds.
+    pub ctw_saturated: bool,
     /// Total wire-sheave loss force on the hoist wire (sum over its sheaves, signed by their running), N.
     pub losses_force_n: f64,
     /// Energy dissipated by the wire-sheave losses since initialisation, J.
@@ -553,7 +605,14 @@ impl Simulation {
         o.payload_sda = m.payload_z.sda();
         o.tip_sda = m.tip_z.sda();
         o.performance = if o.tip_sda > 0.0 { 1.0 - o.payload_sda / o.tip_sda } else { 0.0 };
-        if let Some(l) = self.ctw_line {
+        if let Some(w) = mech.real_winch.as_ref() {
+            o.ctw_tension_n = ws.winch.tension_n;
+            o.ctw_payout_m = q[w.dof];
+            o.ctw_speed_mps = v[w.dof];
+            o.ctw_power_w = -ws.winch.motor.force_n * v[w.dof];
+            o.ctw_electrical_power_w = w.settings.electrical_power_w(o.ctw_power_w);
+            o.ctw_saturated = ws.winch.motor.saturated;
+        } else if let Some(l) = self.ctw_line {
             // from the evaluation above: no second force evaluation on the doStep path
             let (pa, va, pf, vf) = mech.line_points(ws, l);
             let len = ws.line_length[l];
@@ -561,6 +620,7 @@ impl Simulation {
             o.ctw_payout_m = len - self.ctw_length0;
             o.ctw_speed_mps = rate;
             o.ctw_power_w = -o.ctw_tension_n * rate;
+            o.ctw_electrical_power_w = o.ctw_power_w;
         }
         o
     }
@@ -624,6 +684,9 @@ impl Simulation {
         }
         self.plant.stats_start_time = e.stats_start_time;
         self.ctw_length0 = e.ctw_length0;
+        if let Some(w) = self.plant.mech.real_winch.as_mut() {
+            w.integral_n = e.monitors.winch_integral_n;
+        }
         Ok(())
     }
 

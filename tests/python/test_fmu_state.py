@@ -62,13 +62,6 @@ def test_serialised_state_restores_into_a_fresh_instance_bitwise(at_50s, new_sla
     assert np.array_equal(original, replay), [n for n, d in zip(real_outputs, (original != replay).any(axis=0)) if d]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="FMU bug: EfhcModel::restore (src/fmu.rs) rebuilds the simulation only when the DoF count or the initial "
-    "inputs differ, so a state from an instance with other fixed parameters (payload.mass) is stepped with the "
-    "receiving instance's mechanism although payload.mass reads back restored; fix: also rebuild when the fixed "
-    "parameters the simulation was built with differ from the snapshot's",
-)
 def test_serialised_state_carries_the_parameters(new_slave, drive, vrs):
     """A state taken with a non-default payload mass, restored into a default instance, runs with that mass (an FMU
     state holds the values of all variables, parameters included: FMI 2.0, section 2.1.8)."""

@@ -1,0 +1,181 @@
+//! The constant-tension winch (CTW) that holds the lever: ideal or real.
+//!
+//! - **Ideal** (the thesis): a constant force along the line from the lever's point `C` to the fairlead.
+//! - **Real** (thesis recommendation 6.2.1): a drum with rotational inertia and radius, the line from the drum
+//!   to the lever as a tension-only spring, and an electric drive that holds the line tension with a PI
+//!   controller on the measured tension around a feed-forward of the setpoint, within limits on the motor
+//!   force (torque / drum radius), the line speed and the power. When a limit binds, the tension deviates
+//!   from the setpoint and [`WinchOutput::saturated`] says so.
+//!
+//! Payout `s` (m of line off the drum, positive paying out) is the drum's generalised coordinate; the drum's
+//! mass in it is `J / R^2`. Equation of the drum: `m s'' = T - F_m - b s'`, with the line tension `T`, the
+//! motor's force at the drum rim `F_m` (resisting payout) and the drum's viscous friction `b`.
+//!
+//! Motor force: `F_cmd = T_set + k_p (T_set - T) + I`, `I' = k_i (T_set - T)` (the integral is updated once per
+//! accepted integration step, i.e. a digital controller sampled at the internal step, and frozen while a limit
+//! binds: anti-windup). Limits, in order: line speed (a stiff drive brake above `v_max`), `0 <= F_m <= F_max`,
+//! `|F_m s'| <= P_max`. The drive's own torque bandwidth is taken as far above the wave frequencies.
+//!
+//! Defaults for a 100 t (981 kN) class offshore CTW, chosen by us (not from a datasheet): drum diameter 1.8 m
+//! (D/d = 25 for a 72 mm line), drum, gearbox and motors reflected to the drum 12,000 kg m^2, line EA that of
+//! the 72 mm hoist wire, 981 kN maximum line pull, 3 m/s maximum line speed (the thesis's peak power over its tension, 2.1 MW / 932 kN = 2.25 m/s, plus margin), 2.5 MW drive power (the thesis
+//! found 0.3 MW mean and 2.1 MW peak for its tuned system), 90 % drive efficiency (motor, converter, gearbox),
+//! `k_p = 3`, `k_i = 5 1/s`, drum friction 5 kN per m/s.
+
+/// Which winch model holds the lever.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WinchModel {
+    /// Constant force along the line (the thesis).
+    Ideal,
+    /// Drum, line spring, PI tension control and drive limits.
+    Real,
+}
+
+/// Parameters of the real winch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WinchSettings {
+    /// Ideal or real.
+    pub model: WinchModel,
+    /// Drum radius (line's running radius), m.
+    pub drum_radius_m: f64,
+    /// Rotational inertia of drum, gearbox and motors reflected to the drum, kg m^2.
+    pub drum_inertia_kgm2: f64,
+    /// Axial stiffness of the line from drum to lever, N.
+    pub line_ea_n: f64,
+    /// Stiffness-proportional damping factor of the line, s.
+    pub line_damping_s: f64,
+    /// Viscous friction of the drum at its rim, N s/m.
+    pub drum_friction_nspm: f64,
+    /// Proportional gain of the tension controller, dimensionless.
+    pub kp: f64,
+    /// Integral gain of the tension controller, 1/s.
+    pub ki_per_s: f64,
+    /// Largest motor force at the drum rim (torque limit / radius), N.
+    pub max_force_n: f64,
+    /// Largest line speed, m/s.
+    pub max_speed_mps: f64,
+    /// Largest drive power (motoring and regenerating), W.
+    pub max_power_w: f64,
+    /// Efficiency of motor, converter and gearbox, 0..1.
+    pub efficiency: f64,
+}
+
+impl Default for WinchSettings {
+    fn default() -> Self {
+        WinchSettings {
+            model: WinchModel::Ideal,
+            drum_radius_m: 0.9,
+            drum_inertia_kgm2: 12_000.0,
+            line_ea_n: 2.76e8,
+            line_damping_s: 0.01,
+            drum_friction_nspm: 5.0e3,
+            kp: 3.0,
+            ki_per_s: 5.0,
+            max_force_n: 981e3,
+            max_speed_mps: 3.0,
+            max_power_w: 2.5e6,
+            efficiency: 0.9,
+        }
+    }
+}
+
+/// Stiffness of the drive's brake above the speed limit, N s/m.
+const SPEED_LIMIT_GAIN_NSPM: f64 = 2.0e7;
+
+/// The motor force and its sensitivities.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MotorForce {
+    /// Force at the drum rim resisting payout, N.
+    pub force_n: f64,
+    /// d(force)/d(line tension).
+    pub d_tension: f64,
+    /// d(force)/d(payout speed), N s/m.
+    pub d_speed: f64,
+    /// A limit binds.
+    pub saturated: bool,
+}
+
+impl WinchSettings {
+    /// Drum mass in payout coordinates, `J / R^2`, kg.
+    pub fn drum_mass_kg(&self) -> f64 {
+        self.drum_inertia_kgm2 / (self.drum_radius_m * self.drum_radius_m)
+    }
+
+    /// The motor force for line tension `tension_n`, payout speed `speed_mps`, setpoint `setpoint_n` and
+    /// controller integral `integral_n`.
+    pub fn motor_force(&self, tension_n: f64, speed_mps: f64, setpoint_n: f64, integral_n: f64) -> MotorForce {
+        let mut f = setpoint_n + self.kp * (setpoint_n - tension_n) + integral_n;
+        let mut d_tension = -self.kp;
+        let mut d_speed = 0.0;
+        let mut saturated = false;
+        let over = speed_mps.abs() - self.max_speed_mps;
+        if over > 0.0 {
+            f += SPEED_LIMIT_GAIN_NSPM * over * speed_mps.signum();
+            d_speed += SPEED_LIMIT_GAIN_NSPM;
+            saturated = true;
+        }
+        if f > self.max_force_n {
+            f = self.max_force_n;
+            d_tension = 0.0;
+            d_speed = 0.0;
+            saturated = true;
+        } else if f < 0.0 {
+            f = 0.0;
+            d_tension = 0.0;
+            d_speed = 0.0;
+            saturated = true;
+        }
+        let v = speed_mps.abs();
+        if v > 0.0 && f * v > self.max_power_w {
+            f = self.max_power_w / v;
+            d_tension = 0.0;
+            d_speed = -self.max_power_w / (v * v) * speed_mps.signum();
+            saturated = true;
+        }
+        MotorForce { force_n: f, d_tension, d_speed, saturated }
+    }
+
+    /// Electrical power drawn from the grid for a mechanical motor power (positive motoring), W.
+    pub fn electrical_power_w(&self, mechanical_w: f64) -> f64 {
+        if mechanical_w >= 0.0 {
+            mechanical_w / self.efficiency
+        } else {
+            mechanical_w * self.efficiency
+        }
+    }
+}
+
+/// What the winch reports.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WinchOutput {
+    /// Line tension, N.
+    pub tension_n: f64,
+    /// Line paid out since initialisation, m.
+    pub payout_m: f64,
+    /// Payout speed, m/s.
+    pub speed_mps: f64,
+    /// Mechanical power of the motor (positive hauling in), W.
+    pub mechanical_power_w: f64,
+    /// Electrical power drawn (positive) or fed back (negative), W.
+    pub electrical_power_w: f64,
+    /// A drive limit binds.
+    pub saturated: bool,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_bind_and_are_flagged() {
+        let w = WinchSettings::default();
+        let free = w.motor_force(920e3, 0.1, 932e3, 0.0);
+        assert!(!free.saturated);
+        assert!((free.force_n - (932e3 + w.kp * 12e3)).abs() < 1e-6);
+        let weak = WinchSettings { max_force_n: 500e3, ..w };
+        assert!(weak.motor_force(900e3, 0.0, 932e3, 0.0).saturated);
+        let p = w.motor_force(932e3, -3.0, 932e3, 0.0);
+        assert!(p.saturated && p.force_n * 3.0 <= w.max_power_w * (1.0 + 1e-12));
+        assert!((w.electrical_power_w(0.9e6) - 1.0e6).abs() < 1e-6);
+    }
+}
