@@ -236,6 +236,8 @@ struct Built {
     vessel: LinearVessel,
     waves: WaveField,
     stepper: Option<Newmark>,
+    /// Natural periods (heave, roll, pitch), s.
+    periods: [f64; 3],
 }
 
 /// The vessel FMU model.
@@ -474,7 +476,8 @@ impl VesselModel {
         }
         let vessel = LinearVessel::new(&self.hull, &p.settings());
         let waves = WaveField::irregular(&p.sea(), &self.hull, p.ramp_time.max(0.0))?;
-        Ok(Built { vessel, waves, stepper: None })
+        let periods = natural_periods(&vessel);
+        Ok(Built { vessel, waves, stepper: None, periods })
     }
 
     /// Wave load plus the generalised external load `ext` (global force and moment, before the trim).
@@ -566,8 +569,11 @@ impl FmuModel for VesselModel {
             vr::MAX_STEP => p.max_step,
             vr::TP_USED => p.tp_used(),
             vr::PERIOD_HEAVE | vr::PERIOD_ROLL | vr::PERIOD_PITCH => {
-                let v = LinearVessel::new(&self.hull, &p.settings());
-                natural_periods(&v)[(r - vr::PERIOD_HEAVE) as usize]
+                let i = (r - vr::PERIOD_HEAVE) as usize;
+                match &self.built {
+                    Some(b) => b.periods[i],
+                    None => natural_periods(&LinearVessel::new(&self.hull, &p.settings()))[i],
+                }
             }
             _ => unreachable!("layer checked vr {r}"),
         }
@@ -656,7 +662,7 @@ impl FmuModel for VesselModel {
         self.s.state = VesselState { t: t0, ..VesselState::default() };
         let f = if self.s.trim_captured { self.load_at(&b, t0, &[0.0; 6], &self.s.inputs) } else { b.waves.load(0.0) };
         self.s.state.a = acceleration(&b.vessel, &self.s.state.q, &self.s.state.v, &f);
-        let tn = natural_periods(&b.vessel);
+        let tn = b.periods;
         log.info(
             "logEvents",
             &format!(
