@@ -74,14 +74,31 @@ pub fn has_fmi_symbols(path: &Path) -> Result<(), String> {
     unsafe { Fmi2Library::load(path) }.map(|_| ())
 }
 
-/// Find the FMU's shared library: `$EFHC_FMU_SO` if set, else `target/release/libefhc.so`
-/// (or `deps/`) under `$CARGO_TARGET_DIR` or the target directory that contains the running
-/// executable. The library must export the `fmi2*` symbols (a build of `efhc` without its
+/// Find the FMU's shared library: `$EFHC_FMU_SO` if set, else `libefhc.so` in the profile
+/// directory of the running executable, else `target/release/libefhc.so` (or `deps/`) under
+/// `$CARGO_TARGET_DIR` or the target directory that contains the running executable. The library must export the `fmi2*` symbols (a build of `efhc` without its
 /// default `efhc-exports` feature does not). `Err` says what was tried and how to build it.
 pub fn find_fmu_library() -> Result<PathBuf, String> {
     if let Ok(p) = std::env::var("EFHC_FMU_SO") {
         let p = PathBuf::from(p);
         return has_fmi_symbols(&p).map(|_| p.clone()).map_err(|e| format!("EFHC_FMU_SO: {e}"));
+    }
+    let mut tried = Vec::new();
+    // the profile directory of the running executable first (target/<profile>/deps/test-xxxx
+    // or target/<profile>/fmu-fuzz), so that a debug test run uses the debug library
+    if let Ok(exe) = std::env::current_exe() {
+        let dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
+        let profile =
+            if dir.file_name().is_some_and(|n| n == "deps") { dir.parent().map(Path::to_path_buf) } else { Some(dir) };
+        if let Some(p) = profile {
+            let c = p.join("libefhc.so");
+            if c.is_file() {
+                match has_fmi_symbols(&c) {
+                    Ok(()) => return Ok(c),
+                    Err(e) => tried.push(format!("{}: {e}", c.display())),
+                }
+            }
+        }
     }
     let mut dirs: Vec<PathBuf> = Vec::new();
     if let Ok(d) = std::env::var("CARGO_TARGET_DIR") {
@@ -99,7 +116,6 @@ pub fn find_fmu_library() -> Result<PathBuf, String> {
         }
     }
     dirs.push(Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    let mut tried = Vec::new();
     for d in &dirs {
         for c in candidates(d) {
             if c.is_file() {
