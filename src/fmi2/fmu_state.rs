@@ -40,6 +40,15 @@ fn live_states() -> MutexGuard<'static, BTreeMap<usize, (TypeId, usize)>> {
     LIVE_STATES.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+/// An emptied `BTreeMap` keeps its root node; drop it, so that nothing of the registry is
+/// left allocated when the master unloads the library with all states freed (a clean leak
+/// check under valgrind).
+fn release_if_empty(map: &mut BTreeMap<usize, (TypeId, usize)>) {
+    if map.is_empty() {
+        *map = BTreeMap::new();
+    }
+}
+
 /// Record `addr` as a live state of model `M` created by the instance at `owner`.
 pub(crate) fn register_live<M: FmuModel>(addr: usize, owner: usize) {
     live_states().insert(addr, (TypeId::of::<FmuState<M>>(), owner));
@@ -55,6 +64,7 @@ pub(crate) fn unregister_live<M: FmuModel>(addr: usize) -> bool {
     let mut map = live_states();
     if map.get(&addr).is_some_and(|(t, _)| *t == TypeId::of::<FmuState<M>>()) {
         map.remove(&addr);
+        release_if_empty(&mut map);
         true
     } else {
         false
@@ -69,6 +79,7 @@ pub(crate) fn take_owned_by<M: FmuModel>(owner: usize) -> Vec<usize> {
     for a in &owned {
         map.remove(a);
     }
+    release_if_empty(&mut map);
     owned
 }
 
