@@ -868,6 +868,34 @@ fn non_finite_outputs_are_an_error_not_ok() {
     assert!(msg.contains("gave non-finite outputs (a = -inf)"), "{msg}");
     assert_eq!(i.time(), 0.0, "the FMU time does not advance");
     assert_eq!(i.state(), ModelState::Error);
+    // a discarded step (x = 9e306 m > x_limit) whose outputs are not finite (a = -k x = -inf)
+    let (mut i, log) = new_instance(false);
+    for (vr, v) in [(VR_X, 0.0), (VR_V, f64::MAX), (VR_K, 1e308), (VR_C, 0.0)] {
+        assert_eq!(i.set_real(&[vr], &[v]), fmi2OK);
+    }
+    assert_eq!(i.set_integer(&[VR_SUBSTEPS], &[2]), fmi2OK);
+    assert_eq!(i.setup_experiment(None, 0.0, None), fmi2OK);
+    assert_eq!(i.enter_initialization_mode(), fmi2OK);
+    assert_eq!(i.exit_initialization_mode(), fmi2OK);
+    assert_eq!(i.do_step(0.0, 0.1, false), fmi2Error, "not fmi2Discard with non-finite outputs");
+    let msg = last_error(&log);
+    assert!(msg.contains("exceeds x_limit") && msg.contains("the outputs are not finite (a = -inf"), "{msg}");
+    // a (deserialised) state whose restored outputs are not finite
+    let good = serialized_state();
+    let id_len = u32::from_le_bytes(good[12..16].try_into().unwrap()) as usize;
+    let guid_at = 16 + id_len;
+    let guid_len = u32::from_le_bytes(good[guid_at..guid_at + 4].try_into().unwrap()) as usize;
+    let payload = guid_at + 4 + guid_len + 36 + 8;
+    let mut bad = good.clone();
+    bad[payload + 8..payload + 16].copy_from_slice(&f64::NAN.to_bits().to_le_bytes()); // x
+    let bad = reseal(bad);
+    let (mut i, log) = initialized(false);
+    let st = i.deserialize_fmu_state(&bad).expect("the envelope and payload decode");
+    assert_eq!(i.set_fmu_state(&st), fmi2Error);
+    let msg = last_error(&log);
+    assert!(msg.contains("the restored state gives non-finite outputs (x = NaN"), "{msg}");
+    let st = i.deserialize_fmu_state(&good).unwrap();
+    assert_eq!(i.set_fmu_state(&st), fmi2OK, "the intact state restores");
 }
 
 /// The exported C ABI, through an `export_fmi2!` expansion with mangled names and the

@@ -597,6 +597,12 @@ impl<M: FmuModel> Instance<M> {
             this.model.restore(&saved.snapshot);
             this.layer = saved.layer;
             this.state = saved.state;
+            let readable = FmiFunction::GetReal.allowed_in(saved.state) && saved.state != ModelState::Error;
+            if readable {
+                if let Some(bad) = this.non_finite_outputs() {
+                    return Err(format!("the restored state gives non-finite outputs ({bad})"));
+                }
+            }
             Ok(fmi2OK)
         })
     }
@@ -730,6 +736,11 @@ impl<M: FmuModel> Instance<M> {
                     Ok(fmi2OK)
                 }
                 StepOutcome::Discard(msg) => {
+                    if let Some(bad) = this.non_finite_outputs() {
+                        return Err(format!(
+                            "{msg}; the outputs are not finite ({bad}): restore a saved FMU state or reset"
+                        ));
+                    }
                     this.layer.last_successful_time = this.model.last_successful_time();
                     this.state = ModelState::StepFailed;
                     this.logger.discard(&format!("fmi2DoStep: {msg}"));
