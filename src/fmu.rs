@@ -109,6 +109,7 @@ enum Param {
     LossesBeta,
     WinchModel,
     WinchReal(WinchReal),
+    Frame,
 }
 
 /// The real winch's real-valued parameters.
@@ -284,6 +285,8 @@ pub struct Params {
     /// The winch: ideal or real, and the real winch's parameters.
     #[serde(with = "winch_serde")]
     pub winch: WinchSettings,
+    /// Convention of the vessel inputs and vessel-load outputs: 0 Z-up, 1 NED.
+    pub frame: i32,
 }
 
 /// Serde for [`WinchSettings`] (kept out of the physics core): the model as 0/1 and the parameters in order.
@@ -376,6 +379,7 @@ impl Params {
             losses_q_seal: feyrer.as_ref().map(|f| f.q_seal).unwrap_or(0.0),
             losses_beta: losses.beta_s_per_m,
             winch: WinchSettings::default(),
+            frame: 0,
         };
         // the default CTW tension is the statics' answer for the default parameters
         if let Ok(r) = p.apply(rig) {
@@ -725,6 +729,13 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
                 .with_description("0: ideal winch, a constant force (the thesis); 1: real winch, drum, line spring, PI tension control and drive limits"),
             Param::WinchModel,
         ),
+        (
+            Variable::integer("frame", 4, C::Parameter, V::Fixed)
+                .with_initial(Initial::Exact)
+                .with_start(Start::Integer(0))
+                .with_description("convention of every vessel input and vessel-load output: 0 global Z up (x, y horizontal), body x forward, y port, z up; 1 NED (Open Simulation Platform), body forward-starboard-down, Fossen's zyx angles"),
+            Param::Frame,
+        ),
     ];
     let mut params = params;
     for (vr, wr) in (222u32..).zip(WinchReal::ALL) {
@@ -797,6 +808,27 @@ fn fixed_part(p: &Params) -> Params {
     Params { ctw_tension: 0.0, engaged: true, stats_start_time: 0.0, ..p.clone() }
 }
 
+/// Sign of each component (x, y, z) when converting between the Z-up frames and NED (x north, y east, z down;
+/// body axes forward, starboard, down): the two are related by a half turn about x, `T = diag(1, -1, -1)`,
+/// for the global and the body axes alike. Under it the zyx Euler angles map as roll -> roll, pitch -> -pitch,
+/// yaw -> -yaw, and force and moment vectors as `T v`.
+const NED_SIGNS: [f64; 3] = [1.0, -1.0, -1.0];
+
+/// The 18 vessel inputs in the model's Z-up convention, from inputs given in `frame` (0 Z-up, 1 NED).
+fn inputs_in_z_up(u: &[f64; 18], frame: i32) -> [f64; 18] {
+    let mut z = *u;
+    if frame == 1 {
+        for (i, x) in z.iter_mut().enumerate() {
+            *x *= NED_SIGNS[i % 3];
+        }
+    }
+    z
+}
+
+fn motion_of_frame(u: &[f64; 18], frame: i32) -> VesselMotion {
+    motion_of(&inputs_in_z_up(u, frame))
+}
+
 fn motion_of(u: &[f64; 18]) -> VesselMotion {
     let g = |k: usize| [u[k], u[k + 1], u[k + 2]];
     VesselMotion {
@@ -846,7 +878,7 @@ impl EfhcModel {
 
     fn build(&mut self) -> Result<(), String> {
         let rig = self.params.apply(&self.rig)?;
-        let motion = motion_of(&self.inputs);
+        let motion = motion_of_frame(&self.inputs, self.params.frame);
         let sim = Simulation::new(&rig, &self.params.config(), self.start_time, &motion).map_err(|e| e.to_string())?;
         self.initial_inputs = self.inputs;
         self.sim = Some(sim);
@@ -885,8 +917,8 @@ impl EfhcModel {
             Output::CtwPayout => b.ctw_payout_m,
             Output::CtwSpeed => b.ctw_speed_mps,
             Output::CtwPower => b.ctw_power_w,
-            Output::LoadF(k) => b.vessel_force_n[k],
-            Output::LoadM(k) => b.vessel_moment_nm[k],
+            Output::LoadF(k) => b.vessel_force_n[k] * self.frame_sign(k),
+            Output::LoadM(k) => b.vessel_moment_nm[k] * self.frame_sign(k),
             Output::PayloadSda => b.payload_sda,
             Output::TipSda => b.tip_sda,
             Output::Performance => b.performance,
@@ -894,6 +926,15 @@ impl EfhcModel {
             Output::LossesEnergy => b.losses_energy_j,
             Output::CtwElectricalPower => b.ctw_electrical_power_w,
             Output::CtwSaturated => b.ctw_saturated as u8 as f64,
+        }
+    }
+
+    /// Sign of component `k` of a vessel-load vector in the user's frame.
+    fn frame_sign(&self, k: usize) -> f64 {
+        if self.params.frame == 1 {
+            NED_SIGNS[k]
+        } else {
+            1.0
         }
     }
 
@@ -1010,6 +1051,7 @@ impl FmuModel for EfhcModel {
             Slot::Par(Param::CtwMode) => self.params.ctw_mode,
             Slot::Par(Param::LossesEvaluation) => self.params.losses_evaluation,
             Slot::Par(Param::WinchModel) => (self.params.winch.model == WinchModel::Real) as i32,
+            Slot::Par(Param::Frame) => self.params.frame,
             s => unreachable!("integer slot {s:?}"),
         }
     }
@@ -1099,6 +1141,11 @@ impl FmuModel for EfhcModel {
                 self.params.losses_evaluation = value;
                 Ok(())
             }
+            Slot::Par(Param::Frame) if value == 0 || value == 1 => {
+                self.params.frame = value;
+                Ok(())
+            }
+            Slot::Par(Param::Frame) => Err(format!("frame = {value} refused: 0 (Z up) or 1 (NED)")),
             Slot::Par(Param::WinchModel) if value == 0 || value == 1 => {
                 self.params.winch.model = if value == 1 { WinchModel::Real } else { WinchModel::Ideal };
                 Ok(())
@@ -1172,7 +1219,7 @@ impl FmuModel for EfhcModel {
     }
 
     fn do_step(&mut self, current_time: f64, step: f64, log: &mut Logger) -> StepOutcome {
-        let motion = motion_of(&self.inputs);
+        let motion = motion_of_frame(&self.inputs, self.params.frame);
         let Some(sim) = self.sim.as_mut() else {
             return StepOutcome::Error("the model was not initialised".into());
         };
