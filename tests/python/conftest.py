@@ -38,6 +38,8 @@ WATCHED = [
     "fmu-build/resources",
     "Cargo.toml",
     "Cargo.lock",
+    "vessel-fmu",
+    "data/hull",
 ]
 
 
