@@ -1,19 +1,35 @@
 //! Speed benchmark of the mechanism core (not a test): a 3-hour irregular head sea (JONSWAP Hs 1.5 m,
 //! Tp 9.64 s, gamma 3.3, simple RAOs from `efhc::sea`), 0.1 s communication steps, for the full and the
 //! reduced model; compute time, real-time factor, and the payload SDA against a run with one tenth of the
-//! internal step. Run with `bash run.sh bench` (or `cargo run --release --bin bench -- [max_step]`).
+//! internal step, each without losses, with the wire-sheave losses (the default), and with losses and the real
+//! winch. Run with `bash run.sh bench` (or `cargo run --release --bin bench -- [max_step]`).
 
 use efhc::integrator::SolverSettings;
+use efhc::losses::LossSettings;
 use efhc::mechanism::ModelOptions;
 use efhc::rig::Rig;
 use efhc::sea::{HeadSeaVessel, Jonswap};
 use efhc::simulation::{Simulation, SimulationConfig};
 use efhc::vessel::VesselMotion;
+use efhc::winch::{WinchModel, WinchSettings};
 use std::time::Instant;
 
-fn run(rig: &Rig, motions: &[VesselMotion], sheave_dofs: bool, max_step: f64) -> (f64, f64, f64, u64) {
+/// Physics switched on in a run.
+#[derive(Clone, Copy)]
+struct Variant {
+    name: &'static str,
+    losses: bool,
+    real_winch: bool,
+}
+
+fn run(rig: &Rig, motions: &[VesselMotion], sheave_dofs: bool, max_step: f64, var: Variant) -> (f64, f64, f64, u64) {
+    let winch = WinchSettings {
+        model: if var.real_winch { WinchModel::Real } else { WinchModel::Ideal },
+        ..WinchSettings::default()
+    };
     let cfg = SimulationConfig {
-        model: ModelOptions { sheave_dofs, ..ModelOptions::default() },
+        model: ModelOptions { sheave_dofs, winch, ..ModelOptions::default() },
+        losses: LossSettings { enabled: var.losses, ..LossSettings::default() },
         solver: SolverSettings { max_step, ..SolverSettings::default() },
         stats_start_time: 3600.0,
         ..SimulationConfig::default()
@@ -42,16 +58,24 @@ fn main() {
         "3 h irregular head sea (JONSWAP Hs 1.5 m, Tp 9.64 s), 0.1 s communication steps, internal step {max_step} s"
     );
     println!(
-        "{:<8} {:>10} {:>12} {:>12} {:>12} {:>14} {:>12}",
-        "model", "time [s]", "x real time", "payload SDA", "tip SDA", "SDA vs h/10", "evaluations"
+        "{:<8} {:<22} {:>10} {:>12} {:>12} {:>12} {:>14} {:>12}",
+        "model", "physics", "time [s]", "x real time", "payload SDA", "tip SDA", "SDA vs h/10", "evaluations"
     );
+    let variants = [
+        Variant { name: "no losses, ideal CTW", losses: false, real_winch: false },
+        Variant { name: "losses, ideal CTW", losses: true, real_winch: false },
+        Variant { name: "losses, real winch", losses: true, real_winch: true },
+    ];
     for (name, sd, goal) in [("full", true, 0.5), ("reduced", false, 0.05)] {
-        let (secs, sda, tip, evals) = run(&rig, &motions, sd, max_step);
-        let (_, sda_ref, _, _) = run(&rig, &motions, sd, max_step / 10.0);
-        println!(
-            "{name:<8} {secs:>10.3} {:>12.0} {sda:>12.4} {tip:>12.4} {:>13.3}% {evals:>12}   (goal {goal} s)",
-            duration / secs,
-            100.0 * (sda / sda_ref - 1.0)
-        );
+        for var in variants {
+            let (secs, sda, tip, evals) = run(&rig, &motions, sd, max_step, var);
+            let (_, sda_ref, _, _) = run(&rig, &motions, sd, max_step / 10.0, var);
+            println!(
+                "{name:<8} {:<22} {secs:>10.3} {:>12.0} {sda:>12.4} {tip:>12.4} {:>13.3}% {evals:>12}   (goal {goal} s)",
+                var.name,
+                duration / secs,
+                100.0 * (sda / sda_ref - 1.0)
+            );
+        }
     }
 }
