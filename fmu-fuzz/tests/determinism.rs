@@ -4,8 +4,9 @@
 
 mod common;
 
-use efhc::fmi2::dynlib::Fmi2Library;
+use efhc::fmi2::dynlib::{Fmi2Library, Fmi2Slave};
 use efhc::fmi2::types::*;
+use efhc::fmi2::{Causality, VarType};
 use fmu_fuzz::drive::Driver;
 use fmu_fuzz::sea::IrregularSea;
 use fmu_fuzz::target::FmuDescription;
@@ -58,4 +59,38 @@ fn eight_threads_match_sequential_and_runs_repeat_bit_for_bit() {
     }
     // the cases are really different (the comparison is not trivially true)
     assert!(sequential[0] != sequential[1]);
+}
+
+fn init(slave: &Fmi2Slave) {
+    assert_eq!(slave.setup_experiment(None, 0.0, None), fmi2OK);
+    assert_eq!(slave.enter_initialization_mode(), fmi2OK);
+}
+
+/// Regression (found by the fuzzer, fixed in src/fmu.rs 0fabbd6): a state saved before
+/// fmi2Reset and restored after re-initialising with another fixed parameter gives back
+/// exactly the saved outputs and the saved parameter.
+#[test]
+fn fmu_state_restore_after_reinitialisation_with_other_parameters() {
+    let (lib, desc) = common::load();
+    let outs = desc.vrs(VarType::Real, Causality::Output);
+    let slave = Fmi2Slave::instantiate(&lib, "restore", &desc.guid, None, false, false).unwrap();
+    init(&slave);
+    assert_eq!(slave.exit_initialization_mode(), fmi2OK);
+    assert_eq!(slave.set_real(&[desc.real_vr("vessel.velocity.z")], &[1.0]), fmi2OK);
+    assert_eq!(slave.do_step(0.0, 0.1), fmi2OK);
+    let saved_outputs = slave.get_real(&outs).unwrap();
+    let mut state = slave.get_state().unwrap();
+    // re-initialise with another fixed parameter, then go back to the saved state
+    assert_eq!(slave.reset(), fmi2OK);
+    assert_eq!(slave.set_real(&[desc.real_vr("lever.mass")], &[80_000.0]), fmi2OK);
+    init(&slave);
+    assert_eq!(slave.exit_initialization_mode(), fmi2OK);
+    assert_eq!(slave.set_state(&state), fmi2OK);
+    let restored = slave.get_real(&outs).unwrap();
+    let lever_mass = slave.get_real(&[desc.real_vr("lever.mass")]).unwrap()[0];
+    assert_eq!(lever_mass, 50_000.0, "the parameter comes back with the state");
+    for ((vr, a), b) in outs.iter().zip(&saved_outputs).zip(&restored) {
+        assert_eq!(a.to_bits(), b.to_bits(), "output vr {vr}: saved {a}, restored {b}");
+    }
+    assert_eq!(slave.free_state(&mut state), fmi2OK);
 }

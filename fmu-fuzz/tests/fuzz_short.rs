@@ -12,13 +12,10 @@ use std::time::Duration;
 /// Violation classes of open bugs in `src/fmu.rs` (not in the FMI layer), with the test that
 /// reproduces each.
 const KNOWN_FMU_BUGS: &[(&str, &str)] = &[
-    (
-        "fmi2SetFMUstate of a saved state: output",
-        "known_bugs::fmu_state_restore_after_reinitialisation_with_other_parameters",
-    ),
+    ("fmi2SetFMUstate of a saved state: output", "known_bugs::outputs_after_a_discard_match_the_state_saved_then"),
     (
         "fmi2SetFMUstate of a deserialised state: output",
-        "known_bugs::fmu_state_restore_after_reinitialisation_with_other_parameters",
+        "known_bugs::outputs_after_a_discard_match_the_state_saved_then",
     ),
 ];
 

@@ -15,28 +15,40 @@ fn init(slave: &Fmi2Slave) {
 }
 
 #[test]
-#[ignore = "src/fmu.rs EfhcModel::restore: a state saved before fmi2Reset is restored into a simulation built with other fixed parameters"]
-fn fmu_state_restore_after_reinitialisation_with_other_parameters() {
+#[ignore = "src/fmu.rs do_step: after fmi2Discard the outputs are those of the step start, while the simulation (and a state saved now) has advanced to fmi2LastSuccessfulTime"]
+fn outputs_after_a_discard_match_the_state_saved_then() {
     let (lib, desc) = common::load();
     let outs = desc.vrs(VarType::Real, Causality::Output);
-    let slave = Fmi2Slave::instantiate(&lib, "restore", &desc.guid, None, false, false).unwrap();
+    let slave = Fmi2Slave::instantiate(&lib, "discard", &desc.guid, None, false, false).unwrap();
     init(&slave);
     assert_eq!(slave.exit_initialization_mode(), fmi2OK);
-    assert_eq!(slave.set_real(&[desc.real_vr("vessel.velocity.z")], &[1.0]), fmi2OK);
-    assert_eq!(slave.do_step(0.0, 0.1), fmi2OK);
-    let saved_outputs = slave.get_real(&outs).unwrap();
+    // the inputs of fuzz sequence 3519 (seed 1), then a 30 s step that the integrator gives up on
+    let inputs = [
+        ("vessel.position.y", -3.5389466976577224),
+        ("vessel.orientation.roll", -0.10299798996403862),
+        ("vessel.orientation.pitch", 0.4187783693963366),
+        ("vessel.orientation.yaw", 0.11837829656892382),
+        ("vessel.velocity.y", -6.340838138065702),
+        ("vessel.angular_velocity.y", -0.09545055810873444),
+        ("vessel.acceleration.y", -1.2247000489024367),
+        ("vessel.acceleration.z", 9.179889042011892),
+        ("vessel.angular_acceleration.x", -0.20517493066778758),
+    ];
+    for (n, v) in inputs {
+        assert_eq!(slave.set_real(&[desc.real_vr(n)], &[v]), fmi2OK, "{n}");
+    }
+    assert_eq!(slave.do_step(0.0, 30.0), fmi2Discard, "the case must still discard (else pick another)");
+    let after_discard = slave.get_real(&outs).unwrap();
     let mut state = slave.get_state().unwrap();
-    // re-initialise with another fixed parameter, then go back to the saved state
     assert_eq!(slave.reset(), fmi2OK);
-    assert_eq!(slave.set_real(&[desc.real_vr("lever.mass")], &[80_000.0]), fmi2OK);
-    init(&slave);
-    assert_eq!(slave.exit_initialization_mode(), fmi2OK);
     assert_eq!(slave.set_state(&state), fmi2OK);
     let restored = slave.get_real(&outs).unwrap();
-    let lever_mass = slave.get_real(&[desc.real_vr("lever.mass")]).unwrap()[0];
-    assert_eq!(lever_mass, 50_000.0, "the parameter comes back with the state");
-    for ((vr, a), b) in outs.iter().zip(&saved_outputs).zip(&restored) {
-        assert_eq!(a.to_bits(), b.to_bits(), "output vr {vr}: saved {a}, restored {b}");
+    for ((vr, a), b) in outs.iter().zip(&after_discard).zip(&restored) {
+        assert_eq!(
+            a.to_bits(),
+            b.to_bits(),
+            "output vr {vr}: {a} after the discard, {b} after restoring the state saved then"
+        );
     }
     assert_eq!(slave.free_state(&mut state), fmi2OK);
 }
