@@ -1566,6 +1566,103 @@ impl Mechanism {
         (force, moment)
     }
 
+    /// The same resultant as [`Mechanism::vessel_load`], summed from the contacts instead (Newton's third law):
+    /// every wire segment pulls the vessel-fixed point at its end towards its other end with its span's tension,
+    /// the CTW line pulls its fairlead towards the lever, the lever's hinge carries what the lever's
+    /// Newton-Euler balance leaves (`m a_cg - m g - sum of wire and line forces on the lever`, and the matching
+    /// moment), and the horizontal guide of the payload what its horizontal balance leaves. A check of the
+    /// bookkeeping of [`Mechanism::vessel_load`]; uses the last evaluation and the accelerations `acc`.
+    pub fn vessel_load_from_contacts(
+        &self,
+        ws: &Workspace,
+        frame: &VesselFrame,
+        q: &[f64],
+        v: &[f64],
+        acc: &[f64],
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let g = Vector3::new(0.0, 0.0, -self.rig.gravity);
+        let o = frame.origin;
+        let on_vessel = |i: usize| matches!(self.points[i], PointKind::Vessel(_) | PointKind::Virtual);
+        let mut force = Vector3::zeros();
+        let mut moment = Vector3::zeros();
+        // wire and line forces on the lever and on the payload, for their balances
+        let (mut f_lever, mut m_lever) = (Vector3::zeros(), Vector3::zeros());
+        let mut f_payload = Vector3::zeros();
+        let mut pull = |at: usize, toward: usize, t: f64, force: &mut Vector3<f64>, moment: &mut Vector3<f64>| {
+            let d = ws.pos[toward] - ws.pos[at];
+            let n = d.norm();
+            if n == 0.0 || t == 0.0 {
+                return;
+            }
+            let fa = d / n * t;
+            let r = ws.pos[at] - o;
+            if on_vessel(at) {
+                *force += fa;
+                *moment += r.cross(&fa);
+            } else if matches!(self.points[at], PointKind::Lever(_)) {
+                f_lever += fa;
+                m_lever += r.cross(&fa);
+            } else if matches!(self.points[at], PointKind::Payload) {
+                f_payload += fa;
+            }
+        };
+        for (spi, sp) in self.spans.iter().enumerate() {
+            for &si in &sp.dynamic_segments {
+                let seg = &self.segments[si];
+                let t = ws.span_tension[spi];
+                pull(seg.a, seg.b, t, &mut force, &mut moment);
+                pull(seg.b, seg.a, t, &mut force, &mut moment);
+            }
+        }
+        for (li, line) in self.lines.iter().enumerate() {
+            let t = match self.real_winch.as_ref().filter(|w| w.line == li) {
+                Some(_) => ws.winch.tension_n,
+                None => line.tension_n,
+            };
+            pull(line.fairlead, line.attach, t, &mut force, &mut moment);
+            pull(line.attach, line.fairlead, t, &mut force, &mut moment);
+        }
+        if let (Some(d), Some(fp)) = (self.payload_dof, self.follow_point) {
+            // the horizontal guide: what the payload's horizontal balance needs
+            let tip_r = match self.points[fp] {
+                PointKind::Vessel(r) => r,
+                _ => Vector3::zeros(),
+            };
+            let a_tip = frame.acceleration_of(&tip_r);
+            let need = Vector3::new(a_tip.x, a_tip.y, 0.0) * self.payload_mass_kg
+                - Vector3::new(f_payload.x, f_payload.y, 0.0);
+            let r_p = Vector3::new(ws.pos[fp].x, ws.pos[fp].y, q[d]) - o;
+            force -= need;
+            moment -= r_p.cross(&need);
+        }
+        if let (Some(lv), Some(d)) = (self.lever.as_ref(), self.lever_dof) {
+            let phi = q[d];
+            let (s, c) = phi.sin_cos();
+            let e_v = lv.dir0 * c + lv.normal0 * s;
+            let de_v = lv.normal0 * c - lv.dir0 * s;
+            let r_v = lv.hinge + e_v * lv.cog;
+            let e = frame.direction(&e_v);
+            let de = frame.direction(&de_v);
+            let axis = frame.direction(&lv.axis);
+            let (phid, phidd) = (v[d], acc[d]);
+            let a_cg = frame.acceleration_of(&r_v)
+                + frame.omega.cross(&(de * lv.cog * phid)) * 2.0
+                + (de * phidd - e * phid * phid) * lv.cog;
+            let r_cg = frame.position_of(&r_v) - o;
+            let j_cg = (lv.inertia - lv.mass * lv.cog * lv.cog).max(0.0);
+            let i_cg = |x: Vector3<f64>| (x - e * e.dot(&x)) * j_cg;
+            let w = frame.omega + axis * phid;
+            let wd = frame.alpha + axis * phidd + frame.omega.cross(&axis) * phid;
+            // hinge on lever: force and moment (about o) the lever's balance needs beyond gravity and the wires
+            let f_hinge = a_cg * lv.mass - g * lv.mass - f_lever;
+            let m_hinge =
+                i_cg(wd) + w.cross(&i_cg(w)) + r_cg.cross(&(a_cg * lv.mass)) - r_cg.cross(&(g * lv.mass)) - m_lever;
+            force -= f_hinge;
+            moment -= m_hinge;
+        }
+        (force, moment)
+    }
+
     /// Set the tension of a constant-tension line, N.
     pub fn set_line_tension(&mut self, line: usize, tension_n: f64) {
         self.lines[line].tension_n = tension_n;

@@ -60,3 +60,53 @@ fn static_vessel_load_balances_weights_and_seabed_pull() {
         VesselMotion { position: [3.0, -2.0, 0.4], orientation: [0.02, -0.01, 0.3], ..VesselMotion::default() };
     check_static_balance(tilted, 22.1);
 }
+
+/// Newton's third law in dynamics: the vessel load from the mechanism's momentum balance equals the sum of the
+/// forces at its contacts with the vessel (wires at the vessel's sheaves, CTW fairlead, lever hinge, payload
+/// guide), within 1e-6 relative, through an irregular sea with losses on, in both models and with the real winch.
+#[test]
+fn vessel_load_obeys_newtons_third_law_in_dynamics() {
+    use efhc::sea::{HeadSeaVessel, Jonswap};
+    use efhc::simulation::{Simulation, SimulationConfig};
+    use efhc::winch::{WinchModel, WinchSettings};
+    let vessel = HeadSeaVessel::new(Jonswap { hs: 1.5, tp: 9.64, gamma: 3.3 }, 211.0, 200, 4);
+    for (sheave_dofs, winch) in [(true, WinchModel::Ideal), (false, WinchModel::Ideal), (true, WinchModel::Real)] {
+        let mut cfg = SimulationConfig::default();
+        cfg.model.sheave_dofs = sheave_dofs;
+        cfg.model.winch = WinchSettings { model: winch, ..WinchSettings::default() };
+        let mut rig = Rig::default_rig();
+        for p in rig.points.iter_mut().filter(|p| p.id == "s14") {
+            p.position.as_mut().unwrap()[1] = -22.1;
+        }
+        let mut sim = Simulation::new(&rig, &cfg, 0.0, &vessel.motion(0.0)).unwrap();
+        let mut worst = (0.0f64, 0.0f64);
+        for k in 0..3000 {
+            let t = k as f64 * 0.1;
+            sim.set_vessel(&vessel.motion(t)).unwrap();
+            sim.advance_to(t + 0.1).unwrap();
+            if k % 50 != 49 {
+                continue;
+            }
+            let mech = &sim.plant.mech;
+            let frame = sim.plant.trajectory.frame_at(sim.time());
+            let mut ws = mech.workspace();
+            mech.place_vessel_points(&mut ws, &frame);
+            let (q, v) = (sim.state.q.clone(), sim.state.v.clone());
+            let mut f = vec![0.0; mech.dofs()];
+            mech.evaluate(&mut ws, &frame, &q, &v, &mut f, None);
+            let acc: Vec<f64> = f.iter().zip(&mech.mass).map(|(fi, m)| fi / m).collect();
+            let (fm, mm) = mech.vessel_load(&ws, &frame, &q, &v, &acc);
+            let (fc, mc) = mech.vessel_load_from_contacts(&ws, &frame, &q, &v, &acc);
+            worst.0 = worst.0.max((fm - fc).norm() / fm.norm());
+            worst.1 = worst.1.max((mm - mc).norm() / mm.norm());
+        }
+        println!(
+            "third law ({}, {:?} winch), 300 s of sea: force rel. difference {:.1e}, moment {:.1e}",
+            if sheave_dofs { "full" } else { "reduced" },
+            winch,
+            worst.0,
+            worst.1
+        );
+        assert!(worst.0 < 1e-6 && worst.1 < 1e-6, "{worst:?}");
+    }
+}
