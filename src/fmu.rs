@@ -75,6 +75,7 @@ enum Output {
     LossesEnergy,
     CtwElectricalPower,
     CtwSaturated,
+    EfPeakTension,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -495,8 +496,8 @@ impl Params {
                 f.q_seal = self.losses_q_seal;
             }
         }
-        if !(self.max_step > 0.0 && self.max_step.is_finite()) {
-            return Err(format!("solver.max_step = {} must be positive", self.max_step));
+        if !(self.max_step >= 1e-6 && self.max_step.is_finite()) {
+            return Err(format!("solver.max_step = {} is not allowed: it must be at least 1e-6 s", self.max_step));
         }
         if !(0.0..=1.0).contains(&self.rho_inf) {
             return Err(format!("solver.rho_inf = {} must be within 0..1", self.rho_inf));
@@ -624,6 +625,12 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
             Output::CtwElectricalPower,
             "W",
             "electrical power the winch drive draws (positive) or feeds back (negative), with ctw.efficiency; the mechanical power for the ideal winch",
+        ),
+        (
+            "ef_wire.peak_tension",
+            Output::EfPeakTension,
+            "N",
+            "largest earth-fixed wire tension at the seabed anchor since initialisation (snap loads after slack)",
         ),
     ];
     for (vr, (name, o, unit, desc)) in (100u32..).zip(outs) {
@@ -814,6 +821,27 @@ fn fixed_part(p: &Params) -> Params {
 /// yaw -> -yaw, and force and moment vectors as `T v`.
 const NED_SIGNS: [f64; 3] = [1.0, -1.0, -1.0];
 
+/// Most internal steps one `fmi2DoStep` may take (a guard against a huge step hanging the master).
+const MAX_INTERNAL_STEPS_PER_CALL: f64 = 1e7;
+
+/// Largest magnitude accepted per input group (position, angle, velocity, rate, acceleration, angular
+/// acceleration): far beyond any vessel, small enough that the mechanism's arithmetic stays finite.
+const INPUT_LIMITS: [f64; 6] = [1e7, 1e3, 1e3, 1e2, 1e3, 1e3];
+
+/// Refuse non-finite or absurd vessel inputs, naming the variable and value.
+fn check_inputs(u: &[f64; 18]) -> Result<(), String> {
+    for (i, &x) in u.iter().enumerate() {
+        let limit = INPUT_LIMITS[i / 3];
+        if !x.is_finite() || x.abs() > limit {
+            return Err(format!(
+                "{} = {x} refused: a vessel input must be finite and within +-{limit:e} (SI units)",
+                INPUT_NAMES[i]
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The 18 vessel inputs in the model's Z-up convention, from inputs given in `frame` (0 Z-up, 1 NED).
 fn inputs_in_z_up(u: &[f64; 18], frame: i32) -> [f64; 18] {
     let mut z = *u;
@@ -926,6 +954,7 @@ impl EfhcModel {
             Output::LossesEnergy => b.losses_energy_j,
             Output::CtwElectricalPower => b.ctw_electrical_power_w,
             Output::CtwSaturated => b.ctw_saturated as u8 as f64,
+            Output::EfPeakTension => b.ef_peak_tension_n,
         }
     }
 
@@ -1219,15 +1248,26 @@ impl FmuModel for EfhcModel {
     }
 
     fn do_step(&mut self, current_time: f64, step: f64, log: &mut Logger) -> StepOutcome {
+        if let Err(e) = check_inputs(&self.inputs) {
+            return StepOutcome::Error(e);
+        }
         let motion = motion_of_frame(&self.inputs, self.params.frame);
+        let max_step = self.params.max_step;
         let Some(sim) = self.sim.as_mut() else {
             return StepOutcome::Error("the model was not initialised".into());
         };
+        if step / max_step > MAX_INTERNAL_STEPS_PER_CALL {
+            return StepOutcome::Error(format!(
+                "communication step {step} s needs more than {MAX_INTERNAL_STEPS_PER_CALL:e} internal steps of solver.max_step = {max_step} s: use shorter communication steps"
+            ));
+        }
         let before = sim.plant.monitors.ef_slack_events;
         if let Err(e) = sim.set_vessel(&motion) {
             return StepOutcome::Error(e.to_string());
         }
         if let Err(e) = sim.advance_to(current_time + step) {
+            // the outputs show where the simulation stopped (the last successful time)
+            self.obs = sim.observe();
             return StepOutcome::Discard(e.to_string());
         }
         let after = sim.plant.monitors.ef_slack_events;

@@ -307,6 +307,8 @@ pub struct Observation {
     pub ef_tension_n: f64,
     /// Any EF span slack now.
     pub ef_slack: bool,
+    /// Largest EF anchor tension since initialisation, N.
+    pub ef_peak_tension_n: f64,
     /// EF slack events since initialisation.
     pub ef_slack_count: u64,
     /// CTW line tension, N.
@@ -588,9 +590,12 @@ impl Simulation {
         }
         if let Some(r) = mech.spans_of_role(WireRole::EarthFixed) {
             o.ef_tension_n = ws.span_tension[r.end - 1];
-            o.ef_slack = r.clone().any(|s| ws.span_tension[s] <= 0.0);
+            // the flag of the last accepted step, the one the slack count was taken from
+            o.ef_slack = self.plant.monitors.ef_slack
+                || (self.plant.monitors.steps == 0 && r.clone().any(|s| ws.span_tension[s] <= 0.0));
         }
         o.ef_slack_count = self.plant.monitors.ef_slack_events;
+        o.ef_peak_tension_n = self.plant.monitors.ef_peak_tension_n.max(o.ef_tension_n);
         if let Some(l) = self.ctw_line {
             o.ctw_tension_n = mech.lines[l].tension_n;
         }

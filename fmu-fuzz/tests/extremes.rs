@@ -174,7 +174,6 @@ fn hoist_wire_slack_when_the_vessel_drops_faster_than_gravity() {
 }
 
 #[test]
-#[ignore = "src/simulation.rs: ef_wire.slack (observe(), end-of-step evaluation) and ef_wire.slack_count (accepted(), last in-step evaluation) disagree"]
 fn ef_slack_flag_and_count_agree() {
     let (lib, desc) = common::load();
     let m = |t: f64| regular_heave(4.0, 7.0, t);

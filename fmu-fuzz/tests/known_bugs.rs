@@ -1,6 +1,5 @@
-//! Reproducers of FMU bugs found by the fuzzer and the extreme cases, in files this crate
-//! does not own (`src/fmu.rs`, the physics core). Ignored so that `main` stays green; run
-//! with `cargo test --release -p fmu-fuzz --test known_bugs -- --ignored`.
+//! Regression tests of FMU bugs the fuzzer found (outputs after a discard, a huge communication step, a tiny
+//! `solver.max_step`); fixed in `src/fmu.rs`, kept so they stay fixed.
 
 mod common;
 
@@ -15,7 +14,6 @@ fn init(slave: &Fmi2Slave) {
 }
 
 #[test]
-#[ignore = "src/fmu.rs do_step: after fmi2Discard the outputs are those of the step start, while the simulation (and a state saved now) has advanced to fmi2LastSuccessfulTime"]
 fn outputs_after_a_discard_match_the_state_saved_then() {
     let (lib, desc) = common::load();
     let outs = desc.vrs(VarType::Real, Causality::Output);
@@ -63,7 +61,6 @@ fn within<T: Send + 'static>(limit: Duration, f: impl FnOnce() -> T + Send + 'st
 }
 
 #[test]
-#[ignore = "src/integrator.rs/src/fmu.rs: fmi2DoStep with a huge step (1e6 s and more) runs for hours instead of returning fmi2Error/fmi2Discard"]
 fn huge_communication_step_returns_promptly() {
     let status = within(Duration::from_secs(20), || {
         let (lib, desc) = common::load();
@@ -78,7 +75,6 @@ fn huge_communication_step_returns_promptly() {
 }
 
 #[test]
-#[ignore = "src/fmu.rs Params::apply: solver.max_step = 1e-300 is accepted; the first fmi2DoStep then never ends"]
 fn tiny_solver_max_step_is_refused_or_returns_promptly() {
     let status = within(Duration::from_secs(20), || {
         let (lib, desc) = common::load();
