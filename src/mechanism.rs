@@ -172,6 +172,17 @@ struct LeverModel {
     cog: f64,
 }
 
+/// The lever's inertial quantities for the vessel-load balances (global frame).
+#[derive(Debug, Clone, Copy)]
+struct LeverInertia {
+    /// Centre-of-gravity position, m.
+    r_cg: Vector3<f64>,
+    /// Centre-of-gravity acceleration, m/s^2.
+    a_cg: Vector3<f64>,
+    /// Rate of the angular momentum about the centre of gravity, N m.
+    dh_cg: Vector3<f64>,
+}
+
 /// The real constant-tension winch on one line: drum payout dof, line spring, controller state.
 #[derive(Debug, Clone)]
 pub struct RealWinch {
@@ -1540,30 +1551,34 @@ impl Mechanism {
             force += fp_net;
             moment += (r_p - o).cross(&fp_net);
         }
-        if let (Some(lv), Some(d)) = (self.lever.as_ref(), self.lever_dof) {
-            let phi = q[d];
-            let (s, c) = phi.sin_cos();
-            let e_v = lv.dir0 * c + lv.normal0 * s;
-            let de_v = lv.normal0 * c - lv.dir0 * s;
-            let r_v = lv.hinge + e_v * lv.cog;
-            let e = frame.direction(&e_v);
-            let de = frame.direction(&de_v);
-            let axis = frame.direction(&lv.axis);
-            let (phid, phidd) = (v[d], acc[d]);
-            let a_cg = frame.acceleration_of(&r_v)
-                + frame.omega.cross(&(de * lv.cog * phid)) * 2.0
-                + (de * phidd - e * phid * phid) * lv.cog;
-            let f_net = (g - a_cg) * lv.mass;
+        if let Some((lv, li)) = self.lever.as_ref().zip(self.lever_inertia(frame, q, v, acc)) {
+            let f_net = (g - li.a_cg) * lv.mass;
             force += f_net;
-            moment += (frame.position_of(&r_v) - o).cross(&f_net);
-            // angular momentum about the centre of gravity of a slender beam
-            let j_cg = (lv.inertia - lv.mass * lv.cog * lv.cog).max(0.0);
-            let i_cg = |x: Vector3<f64>| (x - e * e.dot(&x)) * j_cg;
-            let w = frame.omega + axis * phid;
-            let wd = frame.alpha + axis * phidd + frame.omega.cross(&axis) * phid;
-            moment -= i_cg(wd) + w.cross(&i_cg(w));
+            moment += (li.r_cg - o).cross(&f_net) - li.dh_cg;
         }
         (force, moment)
+    }
+
+    /// The lever's centre-of-gravity position and acceleration and the rate of its angular momentum about the
+    /// centre of gravity (a slender beam), global frame, for the state and accelerations `acc`.
+    fn lever_inertia(&self, frame: &VesselFrame, q: &[f64], v: &[f64], acc: &[f64]) -> Option<LeverInertia> {
+        let (lv, d) = (self.lever.as_ref()?, self.lever_dof?);
+        let (s, c) = q[d].sin_cos();
+        let e_v = lv.dir0 * c + lv.normal0 * s;
+        let de_v = lv.normal0 * c - lv.dir0 * s;
+        let r_v = lv.hinge + e_v * lv.cog;
+        let e = frame.direction(&e_v);
+        let de = frame.direction(&de_v);
+        let axis = frame.direction(&lv.axis);
+        let (phid, phidd) = (v[d], acc[d]);
+        let a_cg = frame.acceleration_of(&r_v)
+            + frame.omega.cross(&(de * lv.cog * phid)) * 2.0
+            + (de * phidd - e * phid * phid) * lv.cog;
+        let j_cg = (lv.inertia - lv.mass * lv.cog * lv.cog).max(0.0);
+        let i_cg = |x: Vector3<f64>| (x - e * e.dot(&x)) * j_cg;
+        let w = frame.omega + axis * phid;
+        let wd = frame.alpha + axis * phidd + frame.omega.cross(&axis) * phid;
+        Some(LeverInertia { r_cg: frame.position_of(&r_v), a_cg, dh_cg: i_cg(wd) + w.cross(&i_cg(w)) })
     }
 
     /// The same resultant as [`Mechanism::vessel_load`], summed from the contacts instead (Newton's third law):
@@ -1635,28 +1650,11 @@ impl Mechanism {
             force -= need;
             moment -= r_p.cross(&need);
         }
-        if let (Some(lv), Some(d)) = (self.lever.as_ref(), self.lever_dof) {
-            let phi = q[d];
-            let (s, c) = phi.sin_cos();
-            let e_v = lv.dir0 * c + lv.normal0 * s;
-            let de_v = lv.normal0 * c - lv.dir0 * s;
-            let r_v = lv.hinge + e_v * lv.cog;
-            let e = frame.direction(&e_v);
-            let de = frame.direction(&de_v);
-            let axis = frame.direction(&lv.axis);
-            let (phid, phidd) = (v[d], acc[d]);
-            let a_cg = frame.acceleration_of(&r_v)
-                + frame.omega.cross(&(de * lv.cog * phid)) * 2.0
-                + (de * phidd - e * phid * phid) * lv.cog;
-            let r_cg = frame.position_of(&r_v) - o;
-            let j_cg = (lv.inertia - lv.mass * lv.cog * lv.cog).max(0.0);
-            let i_cg = |x: Vector3<f64>| (x - e * e.dot(&x)) * j_cg;
-            let w = frame.omega + axis * phid;
-            let wd = frame.alpha + axis * phidd + frame.omega.cross(&axis) * phid;
+        if let Some((lv, li)) = self.lever.as_ref().zip(self.lever_inertia(frame, q, v, acc)) {
+            let r_cg = li.r_cg - o;
             // hinge on lever: force and moment (about o) the lever's balance needs beyond gravity and the wires
-            let f_hinge = a_cg * lv.mass - g * lv.mass - f_lever;
-            let m_hinge =
-                i_cg(wd) + w.cross(&i_cg(w)) + r_cg.cross(&(a_cg * lv.mass)) - r_cg.cross(&(g * lv.mass)) - m_lever;
+            let f_hinge = li.a_cg * lv.mass - g * lv.mass - f_lever;
+            let m_hinge = li.dh_cg + r_cg.cross(&(li.a_cg * lv.mass)) - r_cg.cross(&(g * lv.mass)) - m_lever;
             force -= f_hinge;
             moment -= m_hinge;
         }
