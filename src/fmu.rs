@@ -193,7 +193,8 @@ impl WinchReal {
     }
 }
 
-const INPUT_NAMES: [&str; 18] = [
+/// The vessel-motion inputs, in value-reference order (0-17); a vessel FMU's outputs use the same names.
+pub const INPUT_NAMES: [&str; 18] = [
     "vessel.position.x",
     "vessel.position.y",
     "vessel.position.z",
@@ -214,8 +215,10 @@ const INPUT_NAMES: [&str; 18] = [
     "vessel.angular_acceleration.z",
 ];
 
-const INPUT_UNITS: [&str; 6] = ["m", "rad", "m/s", "rad/s", "m/s2", "rad/s2"];
-const INPUT_DESCRIPTIONS: [&str; 6] = [
+/// Units of the vessel-motion inputs, one per group of three.
+pub const INPUT_UNITS: [&str; 6] = ["m", "rad", "m/s", "rad/s", "m/s2", "rad/s2"];
+/// Descriptions of the vessel-motion inputs, one per group of three.
+pub const INPUT_DESCRIPTIONS: [&str; 6] = [
     "vessel reference point, global frame",
     "Euler angle, R = Rz(yaw) Ry(pitch) Rx(roll)",
     "reference-point velocity, global frame",
@@ -284,52 +287,9 @@ pub struct Params {
     /// Smoothing slope, s/m.
     pub losses_beta: f64,
     /// The winch: ideal or real, and the real winch's parameters.
-    #[serde(with = "winch_serde")]
     pub winch: WinchSettings,
     /// Convention of the vessel inputs and vessel-load outputs: 0 Z-up, 1 NED.
     pub frame: i32,
-}
-
-/// Serde for [`WinchSettings`] (kept out of the physics core): the model as 0/1 and the parameters in order.
-mod winch_serde {
-    use crate::winch::{WinchModel, WinchSettings};
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-    pub fn serialize<S: Serializer>(w: &WinchSettings, s: S) -> Result<S::Ok, S::Error> {
-        let model = (w.model == WinchModel::Real) as u8;
-        let p = [
-            w.drum_radius_m,
-            w.drum_inertia_kgm2,
-            w.line_ea_n,
-            w.line_damping_s,
-            w.drum_friction_nspm,
-            w.kp,
-            w.ki_per_s,
-            w.max_force_n,
-            w.max_speed_mps,
-            w.max_power_w,
-            w.efficiency,
-        ];
-        (model, p).serialize(s)
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<WinchSettings, D::Error> {
-        let (model, p): (u8, [f64; 11]) = Deserialize::deserialize(d)?;
-        Ok(WinchSettings {
-            model: if model == 1 { WinchModel::Real } else { WinchModel::Ideal },
-            drum_radius_m: p[0],
-            drum_inertia_kgm2: p[1],
-            line_ea_n: p[2],
-            line_damping_s: p[3],
-            drum_friction_nspm: p[4],
-            kp: p[5],
-            ki_per_s: p[6],
-            max_force_n: p[7],
-            max_speed_mps: p[8],
-            max_power_w: p[9],
-            efficiency: p[10],
-        })
-    }
 }
 
 impl Params {
@@ -821,7 +781,8 @@ fn fixed_part(p: &Params) -> Params {
 /// yaw -> -yaw, and force and moment vectors as `T v`.
 const NED_SIGNS: [f64; 3] = [1.0, -1.0, -1.0];
 
-/// Most internal steps one `fmi2DoStep` may take (a guard against a huge step hanging the master).
+/// Most internal steps one `fmi2DoStep` may take: a longer step is the master's mistake and is refused with
+/// `fmi2Error` instead of running for hours.
 const MAX_INTERNAL_STEPS_PER_CALL: f64 = 1e7;
 
 /// Largest magnitude accepted per input group (position, angle, velocity, rate, acceleration, angular

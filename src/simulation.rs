@@ -591,8 +591,8 @@ impl Simulation {
         if let Some(r) = mech.spans_of_role(WireRole::EarthFixed) {
             o.ef_tension_n = ws.span_tension[r.end - 1];
             // the flag of the last accepted step, the one the slack count was taken from
-            o.ef_slack = self.plant.monitors.ef_slack
-                || (self.plant.monitors.steps == 0 && r.clone().any(|s| ws.span_tension[s] <= 0.0));
+            // (the statics leave every span taut, so it starts false)
+            o.ef_slack = self.plant.monitors.ef_slack;
         }
         o.ef_slack_count = self.plant.monitors.ef_slack_events;
         o.ef_peak_tension_n = self.plant.monitors.ef_peak_tension_n.max(o.ef_tension_n);

@@ -23,7 +23,7 @@
 //! `k_p = 3`, `k_i = 5 1/s`, drum friction 5 kN per m/s.
 
 /// Which winch model holds the lever.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum WinchModel {
     /// Constant force along the line (the thesis).
     Ideal,
@@ -32,7 +32,7 @@ pub enum WinchModel {
 }
 
 /// Parameters of the real winch.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WinchSettings {
     /// Ideal or real.
     pub model: WinchModel,
@@ -169,13 +169,14 @@ mod tests {
     #[test]
     fn limits_bind_and_are_flagged() {
         let w = WinchSettings::default();
-        let free = w.motor_force(920e3, 0.1, 932e3, 0.0);
+        let setpoint = 800e3;
+        let free = w.motor_force(setpoint - 10e3, 0.1, setpoint, 0.0);
         assert!(!free.saturated);
-        assert!((free.force_n - (932e3 + w.kp * 12e3)).abs() < 1e-6);
+        assert!((free.force_n - (setpoint + w.kp * 10e3)).abs() < 1e-6);
         let weak = WinchSettings { max_force_n: 500e3, ..w };
-        assert!(weak.motor_force(900e3, 0.0, 932e3, 0.0).saturated);
-        let p = w.motor_force(932e3, -3.0, 932e3, 0.0);
-        assert!(p.saturated && p.force_n * 3.0 <= w.max_power_w * (1.0 + 1e-12));
+        assert!(weak.motor_force(setpoint - 30e3, 0.0, setpoint, 0.0).saturated);
+        let p = w.motor_force(setpoint, -3.5, setpoint, 0.0);
+        assert!(p.saturated && p.force_n * 3.5 <= w.max_power_w * (1.0 + 1e-12));
         assert!((w.electrical_power_w(0.9e6) - 1.0e6).abs() < 1e-6);
     }
 }

@@ -101,15 +101,15 @@
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="vessel.position.x" valueReference="100" description="reference point, global frame (Z up)" causality="output" variability="continuous">
+    <ScalarVariable name="vessel.position.x" valueReference="100" description="vessel reference point, global frame" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="vessel.position.y" valueReference="101" description="reference point, global frame (Z up)" causality="output" variability="continuous">
+    <ScalarVariable name="vessel.position.y" valueReference="101" description="vessel reference point, global frame" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 14 -->
-    <ScalarVariable name="vessel.position.z" valueReference="102" description="reference point, global frame (Z up)" causality="output" variability="continuous">
+    <ScalarVariable name="vessel.position.z" valueReference="102" description="vessel reference point, global frame" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 15 -->

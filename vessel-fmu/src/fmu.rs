@@ -53,36 +53,10 @@ pub const INPUT_NAMES: [&str; 6] = [
     "external_load.moment.z",
 ];
 
-/// Output names (Real VR 100-117): the EFHC FMU's vessel inputs, same names and order.
-pub const OUTPUT_NAMES: [&str; 18] = [
-    "vessel.position.x",
-    "vessel.position.y",
-    "vessel.position.z",
-    "vessel.orientation.roll",
-    "vessel.orientation.pitch",
-    "vessel.orientation.yaw",
-    "vessel.velocity.x",
-    "vessel.velocity.y",
-    "vessel.velocity.z",
-    "vessel.angular_velocity.x",
-    "vessel.angular_velocity.y",
-    "vessel.angular_velocity.z",
-    "vessel.acceleration.x",
-    "vessel.acceleration.y",
-    "vessel.acceleration.z",
-    "vessel.angular_acceleration.x",
-    "vessel.angular_acceleration.y",
-    "vessel.angular_acceleration.z",
-];
-const OUTPUT_UNITS: [&str; 6] = ["m", "rad", "m/s", "rad/s", "m/s2", "rad/s2"];
-const OUTPUT_DESCRIPTIONS: [&str; 6] = [
-    "reference point, global frame (Z up)",
-    "Euler angle, R = Rz(yaw) Ry(pitch) Rx(roll)",
-    "reference-point velocity, global frame",
-    "body rate, vessel frame",
-    "reference-point acceleration, global frame",
-    "angular acceleration, vessel frame",
-];
+/// Output names (Real VR 100-117): the EFHC FMU's vessel inputs, same names, order, units and descriptions.
+pub const OUTPUT_NAMES: [&str; 18] = efhc::fmu::INPUT_NAMES;
+const OUTPUT_UNITS: [&str; 6] = efhc::fmu::INPUT_UNITS;
+const OUTPUT_DESCRIPTIONS: [&str; 6] = efhc::fmu::INPUT_DESCRIPTIONS;
 
 /// Real value references of the other outputs and the parameters.
 mod vr {
