@@ -10,6 +10,11 @@
 
 use crate::linalg::DenseLu;
 
+/// Newton corrections shrinking by at least this factor per iteration keep the iteration matrix.
+const NEWTON_FAST_RATE: f64 = 0.2;
+/// Corrections shrinking by less than this factor with a freshly formed iteration matrix end the attempt.
+const NEWTON_STALL_RATE: f64 = 0.9;
+
 /// A mechanical system `M q'' = f(t, q, v)` with a constant diagonal mass matrix.
 pub trait SecondOrderSystem {
     /// Number of degrees of freedom.
@@ -41,7 +46,7 @@ pub struct SolverSettings {
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        SolverSettings { max_step: 0.05, rho_inf: 0.8, tolerance: 1e-10, max_iterations: 12, max_halvings: 12 }
+        SolverSettings { max_step: 0.05, rho_inf: 0.8, tolerance: 1e-8, max_iterations: 12, max_halvings: 12 }
     }
 }
 
@@ -208,6 +213,13 @@ impl GeneralisedAlpha {
         let ta = state.t + (1.0 - af) * h;
         self.a1.copy_from_slice(&state.a);
         let mut converged = false;
+        // Newton control: the iteration matrix is formed at the first iteration and kept while the corrections
+        // shrink fast (modified Newton); it is formed again when they shrink slowly, and the step is given up
+        // (and halved by the caller) when even a fresh matrix does not make them shrink: a tension-only wire
+        // switching between slack and taut inside the step, or the steep friction smoothing, can make Newton
+        // cycle, and more iterations would only waste force evaluations.
+        let mut refactor_next = true;
+        let mut previous = f64::INFINITY;
         for iter in 0..self.settings.max_iterations {
             let locked = sys.locked();
             for i in 0..n {
@@ -222,9 +234,7 @@ impl GeneralisedAlpha {
                 self.qa[i] = (1.0 - af) * self.q1[i] + af * state.q[i];
                 self.va[i] = (1.0 - af) * self.v1[i] + af * state.v[i];
             }
-            // modified Newton: the iteration matrix is formed at the first iteration, and again every fourth
-            // iteration if the step has not converged by then
-            let refactor = iter % 4 == 0;
+            let refactor = refactor_next;
             if refactor {
                 sys.forces(ta, &self.qa, &self.va, &mut self.f, Some((&mut self.kk, &mut self.cc)));
             } else {
@@ -269,6 +279,18 @@ impl GeneralisedAlpha {
                 converged = true;
                 break;
             }
+            let rate = worst / previous;
+            if rate < NEWTON_FAST_RATE {
+                refactor_next = false;
+            } else if refactor && rate >= NEWTON_STALL_RATE {
+                return Err(format!(
+                    "Newton stalled at iteration {iter}: correction {worst:.3e} after {previous:.3e} with a fresh \
+                     iteration matrix"
+                ));
+            } else {
+                refactor_next = true;
+            }
+            previous = worst;
         }
         if !converged {
             return Err(format!("Newton did not converge in {} iterations", self.settings.max_iterations));

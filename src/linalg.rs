@@ -39,15 +39,18 @@ impl DenseLu {
                 }
             }
             let d = 1.0 / lu[k * n + k];
-            for i in k + 1..n {
-                let m = lu[i * n + k] * d;
+            // rows below k against the pivot row (split so the inner loop runs on slices, unchecked)
+            let (upper, lower) = lu.split_at_mut((k + 1) * n);
+            let pivot_row = &upper[k * n + k + 1..(k + 1) * n];
+            for row in lower.chunks_exact_mut(n) {
+                let m = row[k] * d;
                 if m != 0.0 {
-                    lu[i * n + k] = m;
-                    for j in k + 1..n {
-                        lu[i * n + j] -= m * lu[k * n + j];
+                    row[k] = m;
+                    for (x, &p) in row[k + 1..].iter_mut().zip(pivot_row) {
+                        *x -= m * p;
                     }
                 } else {
-                    lu[i * n + k] = 0.0;
+                    row[k] = 0.0;
                 }
             }
         }
@@ -62,18 +65,13 @@ impl DenseLu {
             b.swap(k, self.piv[k]);
         }
         for i in 0..n {
-            let mut s = b[i];
-            for j in 0..i {
-                s -= lu[i * n + j] * b[j];
-            }
-            b[i] = s;
+            let row = &lu[i * n..i * n + i];
+            b[i] = row.iter().zip(&b[..i]).fold(b[i], |s, (l, x)| s - l * x);
         }
         for i in (0..n).rev() {
-            let mut s = b[i];
-            for j in i + 1..n {
-                s -= lu[i * n + j] * b[j];
-            }
-            b[i] = s / lu[i * n + i];
+            let row = &lu[i * n..(i + 1) * n];
+            let s = row[i + 1..].iter().zip(&b[i + 1..]).fold(b[i], |s, (u, x)| s - u * x);
+            b[i] = s / row[i];
         }
     }
 }

@@ -113,8 +113,15 @@ pub struct Monitors {
     pub loss_energy_j: f64,
     /// Energy dissipated by the wires' damping since initialisation, J.
     pub damping_energy_j: f64,
-    /// Work the vessel has done on the mechanism since initialisation (only with the energy audit on), J.
+    /// Work the vessel has done on the mechanism since initialisation (only with the energy audit on), J: the
+    /// integral of its power within the communication steps plus `input_update_work_j`.
     pub vessel_work_j: f64,
+    /// The part of `vessel_work_j` done at the communication points (energy audit only), J. Within a step the
+    /// vessel motion is extrapolated from the last input; the master's next input moves the vessel-fixed points
+    /// by the extrapolation's error in an instant, which changes the wires' elastic energy with no power
+    /// integral to show it (about 0.5 % of the dissipation in an hour of irregular sea at 0.1 s steps).
+    #[serde(default)]
+    pub input_update_work_j: f64,
     /// Time and powers (loss, damping, vessel) at the last accepted step, for the trapezoidal sums.
     last_power: Option<(f64, f64, f64, f64)>,
     /// The real winch's controller integral, N.
@@ -477,8 +484,14 @@ impl Simulation {
         } else {
             *vessel
         };
+        let energy_before = if self.plant.energy_audit { Some(self.energy().total_j()) } else { None };
         self.plant.trajectory = VesselTrajectory { t0: self.state.t, motion };
         self.plant.frame_time = f64::NAN;
+        if let Some(before) = energy_before {
+            let jump = self.energy().total_j() - before;
+            self.plant.monitors.input_update_work_j += jump;
+            self.plant.monitors.vessel_work_j += jump;
+        }
         Ok(())
     }
 

@@ -222,18 +222,20 @@ fn constant_and_instantaneous_losses_agree_in_the_design_sea() {
 }
 
 /// Issue 3 item 3: over a 1-hour irregular sea, the work the vessel does on the mechanism (from the vessel load,
-/// `-(F . v_o + M . omega)`) equals the change of mechanical energy plus what the wires' damping and the losses
-/// dissipated. Measured residual: 0.51 % (full) and 0.49 % (reduced) of the dissipation at 5 ms steps (0.56 %
-/// at 10 ms): the issue's 0.5 % is met only by the reduced model; part of the residual shrinks with the step,
-/// about 0.45 % does not (the vessel load leaves out wire mass and sheave spin). Asserted within 0.6 %.
+/// `-(F . v_o + M . omega)`, plus the work at the communication points where the master's new input replaces
+/// the extrapolated vessel motion) equals the change of mechanical energy plus what the wires' damping and the
+/// losses dissipated. Measured residual, as a share of the dissipation: 0.085 % (full) and 0.052 % (reduced)
+/// at 10 ms internal steps, 0.037 % and 0.020 % at 5 ms, 0.50 % and 0.30 % at the default 50 ms (the rest
+/// shrinks with the step). Without the communication-point work (-0.42 MJ of 92 MJ) the residual stayed at
+/// about 0.45 % whatever the step. Asserted: within 0.2 % at 10 ms (the issue asks for 0.5 %).
 #[test]
 fn energy_balance_over_an_hour_of_irregular_sea() {
     let mut worst = 0.0f64;
     for sheave_dofs in [true, false] {
         let mut cfg = sea_config(LossSettings::default(), sheave_dofs);
         cfg.energy_audit = true;
-        cfg.solver.max_step = 0.005;
-        // the non-dissipative setting of the integrator: its numerical damping is not a physical dissipation
+        cfg.solver.max_step = 0.01;
+        // the default numerical damping: the residual does not depend on it (0.5, 0.8 and 0.95 give the same)
         cfg.solver.rho_inf = 0.8;
         let rig = Rig::default_rig();
         let vessel = HeadSeaVessel::new(Jonswap { hs: HS_THESIS_TIP_M, tp: 9.64, gamma: 3.3 }, 211.0, 200, 9);
@@ -251,9 +253,10 @@ fn energy_balance_over_an_hour_of_irregular_sea() {
         let dissipated = m.damping_energy_j + m.loss_energy_j;
         let residual = m.vessel_work_j - de - dissipated;
         println!(
-            "energy balance ({}), 1 h: vessel work {:.3} MJ = change {:.3} MJ + wire damping {:.3} MJ + losses {:.3} MJ; residual {:.4} MJ ({:.3} % of the dissipation)",
+            "energy balance ({}), 1 h: vessel work {:.3} MJ (of it {:.3} MJ at the communication points) = change {:.3} MJ + wire damping {:.3} MJ + losses {:.3} MJ; residual {:.4} MJ ({:.3} % of the dissipation)",
             if sheave_dofs { "full" } else { "reduced" },
             m.vessel_work_j / 1e6,
+            m.input_update_work_j / 1e6,
             de / 1e6,
             m.damping_energy_j / 1e6,
             m.loss_energy_j / 1e6,
@@ -263,5 +266,5 @@ fn energy_balance_over_an_hour_of_irregular_sea() {
         assert!(dissipated > 0.0);
         worst = worst.max((residual / dissipated).abs());
     }
-    assert!(worst < 0.006, "energy residual {worst}");
+    assert!(worst < 0.002, "energy residual {worst}");
 }

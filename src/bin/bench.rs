@@ -22,7 +22,13 @@ struct Variant {
     real_winch: bool,
 }
 
-fn run(rig: &Rig, motions: &[VesselMotion], sheave_dofs: bool, max_step: f64, var: Variant) -> (f64, f64, f64, u64) {
+fn run(
+    rig: &Rig,
+    motions: &[VesselMotion],
+    sheave_dofs: bool,
+    solver: SolverSettings,
+    var: Variant,
+) -> (f64, f64, f64, u64) {
     let winch = WinchSettings {
         model: if var.real_winch { WinchModel::Real } else { WinchModel::Ideal },
         ..WinchSettings::default()
@@ -30,7 +36,7 @@ fn run(rig: &Rig, motions: &[VesselMotion], sheave_dofs: bool, max_step: f64, va
     let cfg = SimulationConfig {
         model: ModelOptions { sheave_dofs, winch, ..ModelOptions::default() },
         losses: LossSettings { enabled: var.losses, ..LossSettings::default() },
-        solver: SolverSettings { max_step, ..SolverSettings::default() },
+        solver,
         stats_start_time: 3600.0,
         ..SimulationConfig::default()
     };
@@ -46,16 +52,31 @@ fn run(rig: &Rig, motions: &[VesselMotion], sheave_dofs: bool, max_step: f64, va
 }
 
 fn main() {
-    let max_step: f64 = std::env::args()
-        .nth(1)
+    // arguments: [max_step in s] [--model full|reduced] [--no-reference] [--tolerance m] [--rho-inf r]
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let flag_value = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1).cloned());
+    let only_model = flag_value("--model");
+    let with_reference = !args.iter().any(|a| a == "--no-reference");
+    let max_step: f64 = args
+        .first()
+        .filter(|a| !a.starts_with("--"))
         .map(|s| s.parse().expect("max_step in s"))
         .unwrap_or(SolverSettings::default().max_step);
+    let mut solver = SolverSettings { max_step, ..SolverSettings::default() };
+    if let Some(t) = flag_value("--tolerance") {
+        solver.tolerance = t.parse().expect("tolerance in m");
+    }
+    if let Some(r) = flag_value("--rho-inf") {
+        solver.rho_inf = r.parse().expect("rho_inf");
+    }
     let rig = Rig::default_rig();
     let sea = HeadSeaVessel::new(Jonswap { hs: 1.5, tp: 9.64, gamma: 3.3 }, 211.0, 200, 2020);
     let duration = 10800.0;
     let motions: Vec<VesselMotion> = (0..(duration / 0.1) as usize).map(|k| sea.motion(k as f64 * 0.1)).collect();
     println!(
-        "3 h irregular head sea (JONSWAP Hs 1.5 m, Tp 9.64 s), 0.1 s communication steps, internal step {max_step} s"
+        "3 h irregular head sea (JONSWAP Hs 1.5 m, Tp 9.64 s), 0.1 s communication steps, internal step {max_step} s, Newton tolerance {} m, rho_inf {}",
+        solver.tolerance,
+        solver.rho_inf
     );
     println!(
         "{:<8} {:<22} {:>10} {:>12} {:>12} {:>12} {:>14} {:>12}",
@@ -67,9 +88,13 @@ fn main() {
         Variant { name: "losses, real winch", losses: true, real_winch: true },
     ];
     for (name, sd, goal) in [("full", true, 0.5), ("reduced", false, 0.05)] {
+        if only_model.as_deref().is_some_and(|m| m != name) {
+            continue;
+        }
         for var in variants {
-            let (secs, sda, tip, evals) = run(&rig, &motions, sd, max_step, var);
-            let (_, sda_ref, _, _) = run(&rig, &motions, sd, max_step / 10.0, var);
+            let (secs, sda, tip, evals) = run(&rig, &motions, sd, solver, var);
+            let fine = SolverSettings { max_step: max_step / 10.0, ..solver };
+            let sda_ref = if with_reference { run(&rig, &motions, sd, fine, var).1 } else { f64::NAN };
             println!(
                 "{name:<8} {:<22} {secs:>10.3} {:>12.0} {sda:>12.4} {tip:>12.4} {:>13.3}% {evals:>12}   (goal {goal} s)",
                 var.name,
