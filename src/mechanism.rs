@@ -1077,9 +1077,18 @@ impl Mechanism {
             return;
         }
         let n = self.dofs();
+        // the reduced model lumps every hoist sheave on the block: its smoothed sign is the same for all of them
+        let mut last_sign: Option<(usize, (f64, f64))> = None;
         for sl in &self.sheave_losses {
             let speed = v[sl.dof];
-            let (sign, d_sign) = smoothed_sign(st.beta_s_per_m, speed);
+            let (sign, d_sign) = match last_sign {
+                Some((dof, s)) if dof == sl.dof => s,
+                _ => {
+                    let s = smoothed_sign(st.beta_s_per_m, speed);
+                    last_sign = Some((sl.dof, s));
+                    s
+                }
+            };
             let scale = st.factor * sl.alpha;
             let (tension, loss) = match st.evaluation {
                 LossEvaluation::Instantaneous => {

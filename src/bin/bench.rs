@@ -18,6 +18,8 @@ use std::time::Instant;
 #[derive(Clone, Copy)]
 struct Variant {
     name: &'static str,
+    /// Name on the command line (`--physics`).
+    key: &'static str,
     losses: bool,
     real_winch: bool,
 }
@@ -52,10 +54,12 @@ fn run(
 }
 
 fn main() {
-    // arguments: [max_step in s] [--model full|reduced] [--no-reference] [--tolerance m] [--rho-inf r]
+    // arguments: [max_step in s] [--model full|reduced] [--physics no-losses|losses|real-winch] [--no-reference]
+    // [--tolerance m] [--rho-inf r]
     let args: Vec<String> = std::env::args().skip(1).collect();
     let flag_value = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1).cloned());
     let only_model = flag_value("--model");
+    let only_physics = flag_value("--physics");
     let with_reference = !args.iter().any(|a| a == "--no-reference");
     let max_step: f64 = args
         .first()
@@ -83,15 +87,18 @@ fn main() {
         "model", "physics", "time [s]", "x real time", "payload SDA", "tip SDA", "SDA vs h/10", "evaluations"
     );
     let variants = [
-        Variant { name: "no losses, ideal CTW", losses: false, real_winch: false },
-        Variant { name: "losses, ideal CTW", losses: true, real_winch: false },
-        Variant { name: "losses, real winch", losses: true, real_winch: true },
+        Variant { name: "no losses, ideal CTW", key: "no-losses", losses: false, real_winch: false },
+        Variant { name: "losses, ideal CTW", key: "losses", losses: true, real_winch: false },
+        Variant { name: "losses, real winch", key: "real-winch", losses: true, real_winch: true },
     ];
     for (name, sd, goal) in [("full", true, 0.5), ("reduced", false, 0.05)] {
         if only_model.as_deref().is_some_and(|m| m != name) {
             continue;
         }
         for var in variants {
+            if only_physics.as_deref().is_some_and(|p| p != var.key) {
+                continue;
+            }
             let (secs, sda, tip, evals) = run(&rig, &motions, sd, solver, var);
             let fine = SolverSettings { max_step: max_step / 10.0, ..solver };
             let sda_ref = if with_reference { run(&rig, &motions, sd, fine, var).1 } else { f64::NAN };

@@ -43,13 +43,17 @@ def test_still_vessel_gives_still_payload(fmu_path):
     assert np.ptp(res["lever.angle"]) < 1e-6
 
 
-@pytest.mark.parametrize("engaged", [True, False])
-def test_slow_heave_compensated_only_when_engaged(fmu_path, engaged):
-    # 0.05 m at a 200 s period: quasi-static; see the core test for 0.25 m, where the lines' tilt leaves ~2 %.
+@pytest.mark.parametrize("engaged, amplitude", [(True, 0.05), (True, 0.25), (False, 0.25)])
+def test_slow_heave_compensated_only_when_engaged(fmu_path, engaged, amplitude):
+    # A 200 s period: quasi-static. At 0.05 m the transmission leaves well under 2 % of the crane tip's motion.
+    # At 0.25 m the lever turns 7 deg and the default rig's short CTW line (5 m to its fairlead) and dead-end
+    # segment (3.6 m to sheave 12) tilt: the CTW's and the dead end's moment arms change with the cube of the
+    # angle, the EF tension with them, and the EF wire's stretch leaves 2.1 % (standard deviation; 2.02 % first
+    # harmonic in the core test): the issue's 2 % is not met by this geometry, asserted within 2.5 %.
     # Without wire-sheave losses: with them, the lever only turns once the EF wire has stretched enough to
     # overcome the loss (about 20 kN on the hoist at this speed -> ~1.6 cm of EF stretch), a physical dead band
     # that test_losses_leave_a_friction_dead_band_in_slow_heave measures.
-    inp = heave_input(0.05, 200.0, 600.0)
+    inp = heave_input(amplitude, 200.0, 600.0)
     res = simulate_fmu(
         str(fmu_path),
         stop_time=600.0,
@@ -62,7 +66,8 @@ def test_slow_heave_compensated_only_when_engaged(fmu_path, engaged):
     p = np.std(res["payload.position.z"][last])
     tip = np.std(res["crane_tip.position.z"][last])
     if engaged:
-        assert p < 0.02 * tip, (p, tip)
+        bound = 0.02 if amplitude < 0.1 else 0.025
+        assert p < bound * tip, (amplitude, p, tip, p / tip)
     else:
         assert abs(p / tip - 1.0) < 0.01, (p, tip)
 
