@@ -76,6 +76,18 @@ enum Output {
     CtwElectricalPower,
     CtwSaturated,
     EfPeakTension,
+    LeverAtStop,
+    LeverStopCount,
+    LeverStopMoment,
+    HoistSlack,
+    HoistSlackCount,
+    EnergyVesselWork,
+    EnergyMechanical,
+    EnergyWireDamping,
+    EnergyLosses,
+    EnergyWinch,
+    EnergyResidual,
+    EnergyStopDamping,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -111,6 +123,9 @@ enum Param {
     WinchModel,
     WinchReal(WinchReal),
     Frame,
+    LeverAngleMin,
+    LeverAngleMax,
+    EnergyAudit,
 }
 
 /// The real winch's real-valued parameters.
@@ -290,6 +305,12 @@ pub struct Params {
     pub winch: WinchSettings,
     /// Convention of the vessel inputs and vessel-load outputs: 0 Z-up, 1 NED.
     pub frame: i32,
+    /// Lever rotation limits relative to the design angle, rad (lower negative, upper positive).
+    pub lever_angle_min: f64,
+    /// rad.
+    pub lever_angle_max: f64,
+    /// Integrate the vessel's work on the mechanism (one extra force evaluation per internal step).
+    pub energy_audit: bool,
 }
 
 impl Params {
@@ -341,6 +362,9 @@ impl Params {
             losses_beta: losses.beta_s_per_m,
             winch: WinchSettings::default(),
             frame: 0,
+            lever_angle_min: lever.map(|l| l.angle_min_rad).unwrap_or(0.0),
+            lever_angle_max: lever.map(|l| l.angle_max_rad).unwrap_or(0.0),
+            energy_audit: false,
         };
         // the default CTW tension is the statics' answer for the default parameters
         if let Ok(r) = p.apply(rig) {
@@ -384,6 +408,20 @@ impl Params {
             }
             l.mass = self.lever_mass;
             l.inertia = self.lever_inertia;
+            if !(self.lever_angle_min.is_finite() && self.lever_angle_min < 0.0) {
+                return Err(format!(
+                    "lever.angle_min = {} is not allowed: it must be negative (the stops must bracket the design angle, 0)",
+                    self.lever_angle_min
+                ));
+            }
+            if !(self.lever_angle_max.is_finite() && self.lever_angle_max > 0.0) {
+                return Err(format!(
+                    "lever.angle_max = {} is not allowed: it must be positive (the stops must bracket the design angle, 0)",
+                    self.lever_angle_max
+                ));
+            }
+            l.angle_min_rad = self.lever_angle_min;
+            l.angle_max_rad = self.lever_angle_max;
         }
         if let Some(p) = r.payload.as_mut() {
             check("payload.mass", self.payload_mass, true)?;
@@ -483,7 +521,7 @@ impl Params {
                 factor: self.losses_factor,
                 beta_s_per_m: self.losses_beta,
             },
-            energy_audit: false,
+            energy_audit: self.energy_audit,
         }
     }
 }
@@ -592,6 +630,54 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
             "N",
             "largest earth-fixed wire tension at the seabed anchor since initialisation (snap loads after slack)",
         ),
+        (
+            "lever.stop_moment",
+            Output::LeverStopMoment,
+            "N.m",
+            "moment of the lever stops on the lever now (zero off the stops), positive in the direction of a positive lever.angle",
+        ),
+        (
+            "energy.vessel_work",
+            Output::EnergyVesselWork,
+            "J",
+            "work the vessel did on the mechanism since initialisation, -integral(F.v + M.omega) of the vessel load; only with energy.audit true, else 0. Balance: vessel_work + winch = mechanical + wire_damping + losses + stop_damping + residual",
+        ),
+        (
+            "energy.mechanical",
+            Output::EnergyMechanical,
+            "J",
+            "mechanical energy now minus at initialisation: kinetic, wire strain, gravity of lever and payload, lever-stop springs (the ideal winch's constant force is not a potential here: its work is energy.winch)",
+        ),
+        (
+            "energy.wire_damping",
+            Output::EnergyWireDamping,
+            "J",
+            "energy dissipated by the wires' damping since initialisation",
+        ),
+        (
+            "energy.losses",
+            Output::EnergyLosses,
+            "J",
+            "energy dissipated by the wire-sheave losses since initialisation (the same as losses.energy)",
+        ),
+        (
+            "energy.winch",
+            Output::EnergyWinch,
+            "J",
+            "work the winch did on the mechanism since initialisation: positive when it delivered energy (hauling in), negative when it absorbed it (paying out); ideal winch -F d(line length), real winch its motor and drum friction",
+        ),
+        (
+            "energy.residual",
+            Output::EnergyResidual,
+            "J",
+            "vessel_work + winch - mechanical - wire_damping - losses - stop_damping: zero for an exact energy balance; only with energy.audit true, else 0",
+        ),
+        (
+            "energy.stop_damping",
+            Output::EnergyStopDamping,
+            "J",
+            "energy dissipated by the lever stops' damping since initialisation",
+        ),
     ];
     for (vr, (name, o, unit, desc)) in (100u32..).zip(outs) {
         vars.push(real(name, vr, C::Output, V::Continuous, unit, desc));
@@ -613,6 +699,25 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
         "a drive limit of the real winch (force, speed, power) binds now: the tension deviates from its setpoint",
     ));
     slots.push(Slot::Out(Output::CtwSaturated));
+    vars.push(Variable::boolean("lever.at_stop", 6, C::Output, V::Discrete).with_description(
+        "the lever is beyond lever.angle_min or lever.angle_max, on a stop, at the last accepted internal step",
+    ));
+    slots.push(Slot::Out(Output::LeverAtStop));
+    vars.push(
+        Variable::integer("lever.stop_count", 5, C::Output, V::Discrete)
+            .with_description("lever stop contacts since initialisation (each entry into a stop counts, bounces too)"),
+    );
+    slots.push(Slot::Out(Output::LeverStopCount));
+    vars.push(
+        Variable::boolean("hoist.slack", 7, C::Output, V::Discrete)
+            .with_description("any hoist wire span at zero tension now (payload landed or dropping freely), at the last accepted internal step"),
+    );
+    slots.push(Slot::Out(Output::HoistSlack));
+    vars.push(
+        Variable::integer("hoist.slack_count", 6, C::Output, V::Discrete)
+            .with_description("hoist wire slack events since initialisation"),
+    );
+    slots.push(Slot::Out(Output::HoistSlackCount));
     let fixed = |name: &str, vr: u32, val: f64, unit: &str, desc: &str| {
         real(name, vr, C::Parameter, V::Fixed, unit, desc).with_initial(Initial::Exact).with_start(Start::Real(val))
     };
@@ -709,6 +814,23 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
         let (name, unit, desc) = wr.describe();
         params.push((fixed(name, vr, wr.get(&p.winch), unit, desc), Param::WinchReal(wr)));
     }
+    if rig.lever.is_some() {
+        params.push((
+            fixed("lever.angle_min", 231, p.lever_angle_min, "rad", "lower rotation limit (lever points up) from the design angle, negative: beyond it a stiff stop acts (default: where the hoist's dead-end span lies along the lever)"),
+            Param::LeverAngleMin,
+        ));
+        params.push((
+            fixed("lever.angle_max", 232, p.lever_angle_max, "rad", "upper rotation limit (lever points down) from the design angle, positive: beyond it a stiff stop acts (default: where the CTW line lies along the lever)"),
+            Param::LeverAngleMax,
+        ));
+    }
+    params.push((
+        Variable::boolean("energy.audit", 8, C::Parameter, V::Fixed)
+            .with_initial(Initial::Exact)
+            .with_start(Start::Boolean(false))
+            .with_description("integrate the vessel's work for energy.vessel_work and energy.residual: one extra force evaluation per internal step (about a third more time per step); false: both are reported as 0"),
+        Param::EnergyAudit,
+    ));
     for (v, s) in params {
         vars.push(v);
         slots.push(Slot::Par(s));
@@ -916,6 +1038,18 @@ impl EfhcModel {
             Output::CtwElectricalPower => b.ctw_electrical_power_w,
             Output::CtwSaturated => b.ctw_saturated as u8 as f64,
             Output::EfPeakTension => b.ef_peak_tension_n,
+            Output::LeverAtStop => b.lever_at_stop as u8 as f64,
+            Output::LeverStopCount => b.lever_stop_count as f64,
+            Output::LeverStopMoment => b.lever_stop_moment_nm,
+            Output::HoistSlack => b.hoist_slack as u8 as f64,
+            Output::HoistSlackCount => b.hoist_slack_count as f64,
+            Output::EnergyVesselWork => b.energy_vessel_work_j,
+            Output::EnergyMechanical => b.energy_mechanical_j,
+            Output::EnergyWireDamping => b.energy_wire_damping_j,
+            Output::EnergyLosses => b.losses_energy_j,
+            Output::EnergyWinch => b.energy_winch_j,
+            Output::EnergyResidual => b.energy_residual_j,
+            Output::EnergyStopDamping => b.energy_stop_damping_j,
         }
     }
 
@@ -954,6 +1088,8 @@ impl EfhcModel {
             Param::LossesQSeal => q.losses_q_seal,
             Param::LossesBeta => q.losses_beta,
             Param::WinchReal(w) => w.get(&q.winch),
+            Param::LeverAngleMin => q.lever_angle_min,
+            Param::LeverAngleMax => q.lever_angle_max,
             _ => f64::NAN,
         }
     }
@@ -1038,6 +1174,8 @@ impl FmuModel for EfhcModel {
     fn get_integer(&self, vr: u32) -> i32 {
         match self.slot(vr, crate::fmi2::variables::VarType::Integer) {
             Slot::Out(Output::EfSlackCount) => self.obs.ef_slack_count.min(i32::MAX as u64) as i32,
+            Slot::Out(Output::LeverStopCount) => self.obs.lever_stop_count.min(i32::MAX as u64) as i32,
+            Slot::Out(Output::HoistSlackCount) => self.obs.hoist_slack_count.min(i32::MAX as u64) as i32,
             Slot::Par(Param::CtwMode) => self.params.ctw_mode,
             Slot::Par(Param::LossesEvaluation) => self.params.losses_evaluation,
             Slot::Par(Param::WinchModel) => (self.params.winch.model == WinchModel::Real) as i32,
@@ -1050,6 +1188,9 @@ impl FmuModel for EfhcModel {
         match self.slot(vr, crate::fmi2::variables::VarType::Boolean) {
             Slot::Out(Output::EfSlack) => self.obs.ef_slack,
             Slot::Out(Output::CtwSaturated) => self.obs.ctw_saturated,
+            Slot::Out(Output::LeverAtStop) => self.obs.lever_at_stop,
+            Slot::Out(Output::HoistSlack) => self.obs.hoist_slack,
+            Slot::Par(Param::EnergyAudit) => self.params.energy_audit,
             Slot::Par(Param::SheaveDofs) => self.params.sheave_dofs,
             Slot::Par(Param::Engaged) => self.params.engaged,
             Slot::Par(Param::RatesFromPose) => self.params.rates_from_pose,
@@ -1092,6 +1233,8 @@ impl FmuModel for EfhcModel {
                     Param::LossesQSeal => next.losses_q_seal = value,
                     Param::LossesBeta => next.losses_beta = value,
                     Param::WinchReal(w) => w.set(&mut next.winch, value),
+                    Param::LeverAngleMin => next.lever_angle_min = value,
+                    Param::LeverAngleMax => next.lever_angle_max = value,
                     _ => unreachable!("real parameter"),
                 }
                 // validate against the rig with the other parameters as they are
@@ -1158,6 +1301,7 @@ impl FmuModel for EfhcModel {
             Slot::Par(Param::SheaveDofs) => self.params.sheave_dofs = value,
             Slot::Par(Param::RatesFromPose) => self.params.rates_from_pose = value,
             Slot::Par(Param::LossesEnabled) => self.params.losses_enabled = value,
+            Slot::Par(Param::EnergyAudit) => self.params.energy_audit = value,
             Slot::Par(Param::Engaged) => {
                 self.params.engaged = value;
                 if let Some(sim) = self.sim.as_mut() {
@@ -1223,6 +1367,8 @@ impl FmuModel for EfhcModel {
             ));
         }
         let before = sim.plant.monitors.ef_slack_events;
+        let stops_before = sim.plant.monitors.lever_stop_events;
+        let hoist_before = sim.plant.monitors.hoist_slack_events;
         if let Err(e) = sim.set_vessel(&motion) {
             return StepOutcome::Error(e.to_string());
         }
@@ -1238,6 +1384,27 @@ impl FmuModel for EfhcModel {
                 &format!(
                     "earth-fixed wire went slack {} time(s) in the step ending at t = {} s",
                     after - before,
+                    current_time + step
+                ),
+            );
+        }
+        let (stops_after, hoist_after) = (sim.plant.monitors.lever_stop_events, sim.plant.monitors.hoist_slack_events);
+        if stops_after > stops_before {
+            log.info(
+                "logEvents",
+                &format!(
+                    "lever reached a stop {} time(s) in the step ending at t = {} s",
+                    stops_after - stops_before,
+                    current_time + step
+                ),
+            );
+        }
+        if hoist_after > hoist_before {
+            log.info(
+                "logEvents",
+                &format!(
+                    "hoist wire went slack {} time(s) in the step ending at t = {} s",
+                    hoist_after - hoist_before,
                     current_time + step
                 ),
             );

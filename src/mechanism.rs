@@ -170,6 +170,57 @@ struct LeverModel {
     mass: f64,
     inertia: f64,
     cog: f64,
+    /// Rotation limits relative to the design angle, rad, and the stops' stiffness (N m/rad) and damping
+    /// (N m s/rad).
+    stop_min: f64,
+    stop_max: f64,
+    stop_k: f64,
+    stop_c: f64,
+}
+
+/// The lever-stop contact at one evaluation: a stiff rotational spring-damper acting only beyond a limit.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StopContact {
+    /// Contact moment on the lever about its axis, positive in the direction of a positive angle, N m
+    /// (negative at the upper stop, positive at the lower one, zero off the stops).
+    pub moment_nm: f64,
+    /// How far the lever is beyond a limit, rad (zero within the limits).
+    pub penetration_rad: f64,
+    /// d(moment)/d(angle), N m/rad (zero or negative), and d(moment)/d(rate), N m s/rad.
+    pub d_angle: f64,
+    /// d(moment)/d(rate), N m s/rad.
+    pub d_rate: f64,
+    /// Power the stop's damping dissipates, W (with the penalty spring's potential `k p^2 / 2` it closes the
+    /// energy balance, as for the wires).
+    pub damping_power_w: f64,
+}
+
+impl LeverModel {
+    /// The stop contact at a lever angle relative to the design angle, rad, and its rate, rad/s.
+    fn stop_contact(&self, angle: f64, rate: f64) -> StopContact {
+        // penetration p > 0 beyond a limit, measured outward; s: the outward direction in angle
+        let (p, s) = if angle > self.stop_max {
+            (angle - self.stop_max, 1.0)
+        } else if angle < self.stop_min {
+            (self.stop_min - angle, -1.0)
+        } else {
+            return StopContact::default();
+        };
+        let pd = s * rate;
+        let m = self.stop_k * p + self.stop_c * pd;
+        if m > 0.0 {
+            StopContact {
+                moment_nm: -s * m,
+                penetration_rad: p,
+                d_angle: -self.stop_k,
+                d_rate: -self.stop_c,
+                damping_power_w: self.stop_c * pd * pd,
+            }
+        } else {
+            // leaving faster than the spring relaxes: the stop cannot pull
+            StopContact { penetration_rad: p, damping_power_w: -self.stop_k * p * pd, ..StopContact::default() }
+        }
+    }
 }
 
 /// The lever's inertial quantities for the vessel-load balances (global frame).
@@ -275,6 +326,8 @@ pub struct Workspace {
     pub damping_power_w: f64,
     /// The real winch at the last evaluation.
     pub winch: WinchEvaluation,
+    /// The lever-stop contact at the last evaluation.
+    pub lever_stop: StopContact,
 }
 
 /// A sparse gradient with at most four entries.
@@ -370,12 +423,14 @@ pub struct Energy {
     pub gravity_j: f64,
     /// Potential of the constant-tension lines (`F * line length`).
     pub lines_j: f64,
+    /// Potential of the lever stops' penalty springs (`k p^2 / 2`), J.
+    pub stop_j: f64,
 }
 
 impl Energy {
     /// Total mechanical energy, J.
     pub fn total_j(&self) -> f64 {
-        self.kinetic_j + self.strain_j + self.gravity_j + self.lines_j
+        self.kinetic_j + self.strain_j + self.gravity_j + self.lines_j + self.stop_j
     }
 }
 
@@ -452,6 +507,10 @@ impl Mechanism {
                 mass: l.mass,
                 inertia: l.inertia,
                 cog: l.cog,
+                stop_min: l.angle_min_rad,
+                stop_max: l.angle_max_rad,
+                stop_k: l.stop_stiffness_nm_per_rad,
+                stop_c: l.stop_damping_nms_per_rad,
             }
         });
         let design_angle = lever_spec.map(|l| l.design_angle).unwrap_or(0.0);
@@ -870,6 +929,7 @@ impl Mechanism {
             loss_power_w: 0.0,
             damping_power_w: 0.0,
             winch: WinchEvaluation::default(),
+            lever_stop: StopContact::default(),
         }
     }
 
@@ -1062,6 +1122,17 @@ impl Mechanism {
                 kk[d * n + d] -= axis.dot(&(de * lv.cog).cross(&load));
             }
         }
+        // --- lever stops (issue 7): penalty spring-damper beyond the rotation limits, with its Jacobian ---
+        if let (Some(lv), Some(d)) = (self.lever.as_ref(), self.lever_dof) {
+            let st = lv.stop_contact(q[d] - self.design_angle, v[d]);
+            f[d] += st.moment_nm;
+            if let Some((kk, cc)) = jac.as_mut() {
+                kk[d * n + d] -= st.d_angle;
+                cc[d * n + d] -= st.d_rate;
+            }
+            ws.lever_stop = st;
+        }
+        // --- end of lever stops ---
         if let Some(d) = self.payload_dof {
             f[d] -= self.payload_mass_kg * self.rig.gravity;
         }
@@ -1202,6 +1273,12 @@ impl Mechanism {
         let n = self.dofs();
         let mut f = vec![0.0; n];
         self.evaluate(ws, frame, q, v, &mut f, None);
+        self.energy_evaluated(ws, frame, q, v)
+    }
+
+    /// Mechanical energy from a workspace that [`Mechanism::evaluate`] has just filled at `(frame, q, v)`
+    /// (no second force evaluation).
+    pub fn energy_evaluated(&self, ws: &Workspace, frame: &VesselFrame, q: &[f64], v: &[f64]) -> Energy {
         let mut en = Energy::default();
         for (spi, sp) in self.spans.iter().enumerate() {
             en.strain_j += strain_energy_j(sp.k, ws.span_elongation[spi]);
@@ -1239,8 +1316,15 @@ impl Mechanism {
                 0.5 * lv.mass * v_h.norm_squared() + lv.mass * v_h.dot(&w.cross(&r_c)) + 0.5 * lv.inertia * w_perp2;
             let z_cg = frame.position_of(&(lv.hinge + e_v * lv.cog)).z;
             en.gravity_j += lv.mass * self.rig.gravity * z_cg;
+            let p = ws.lever_stop.penetration_rad;
+            en.stop_j = 0.5 * lv.stop_k * p * p;
         }
         en
+    }
+
+    /// The lever's rotation limits relative to the design angle, rad (`None` without a lever).
+    pub fn lever_limits(&self) -> Option<(f64, f64)> {
+        self.lever.as_ref().map(|l| (l.stop_min, l.stop_max))
     }
 
     /// Tension of each span at the last evaluation (shortcut).

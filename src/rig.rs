@@ -219,6 +219,47 @@ pub struct LeverSpec {
     pub inertia: f64,
     /// Distance of the centre of gravity from the hinge along the lever, m.
     pub cog: f64,
+    /// Lower rotation limit (lever points up), relative to `design_angle`, rad; must be negative. Default from
+    /// the default rig's geometry: the hoist dead end at `L_B = 12 m` rises toward sheave 12, 3.6 m above its
+    /// design position; at `-atan(3.6 / 12) = -0.2915 rad` (-16.7 deg) the dead-end span lies along the lever
+    /// (it would clash with the sheave, and the hoist loses its moment arm).
+    #[serde(default = "default_angle_min_rad")]
+    pub angle_min_rad: f64,
+    /// Upper rotation limit (lever points down), relative to `design_angle`, rad; must be positive. Default from
+    /// the default rig's geometry: the CTW line's lever point at `L_C = 15 m` moves down toward its fairlead,
+    /// 5 m below its design position; at `atan(5 / 15) = 0.3218 rad` (18.4 deg) the line lies along the lever
+    /// (the winch loses its moment arm; at 19.5 deg the point would pass the fairlead's height).
+    #[serde(default = "default_angle_max_rad")]
+    pub angle_max_rad: f64,
+    /// Stiffness of the stops, a rotational penalty spring acting only beyond a limit, N m/rad. Default 1e10:
+    /// 2 mrad (0.11 deg) of penetration under 20 MN m, the moment of a 10 MN earth-fixed wire tension (the
+    /// order of the 100 mm wire's breaking load) at `L_A = 2 m`, and 10 mrad under the 1e8 N m of a 3 m heave
+    /// at 20 s, which stretches the (unbreakable) model wire to 20 MN. With the lever's 3.75e6 kg m^2 the
+    /// contact frequency is about 8 Hz: the implicit integrator steps through it stably at the default 0.05 s
+    /// (not resolving it; `solver.max_step` 0.005 s does).
+    #[serde(default = "default_stop_stiffness")]
+    pub stop_stiffness_nm_per_rad: f64,
+    /// Damping of the stops (acting only beyond a limit, and never pulling the lever into the stop),
+    /// N m s/rad. Default 1e8: 0.01 s times the stiffness, the wires' stiffness-proportional damping factor
+    /// (about 26 % of critical on the lever's own inertia).
+    #[serde(default = "default_stop_damping")]
+    pub stop_damping_nms_per_rad: f64,
+}
+
+fn default_angle_min_rad() -> f64 {
+    -(3.6f64 / 12.0).atan()
+}
+
+fn default_angle_max_rad() -> f64 {
+    (5.0f64 / 15.0).atan()
+}
+
+fn default_stop_stiffness() -> f64 {
+    1e10
+}
+
+fn default_stop_damping() -> f64 {
+    0.01 * default_stop_stiffness()
 }
 
 /// The payload: crane block, rigging and lifted object as one vertical degree of freedom.
@@ -405,6 +446,22 @@ impl Rig {
             positive("lever.mass", l.mass)?;
             positive("lever.inertia", l.inertia)?;
             non_negative("lever.cog", l.cog)?;
+            finite("lever.angle_min_rad", l.angle_min_rad)?;
+            if l.angle_min_rad >= 0.0 {
+                return err(
+                    "lever.angle_min_rad",
+                    format!("must be negative (below the design angle), got {}", l.angle_min_rad),
+                );
+            }
+            finite("lever.angle_max_rad", l.angle_max_rad)?;
+            if l.angle_max_rad <= 0.0 {
+                return err(
+                    "lever.angle_max_rad",
+                    format!("must be positive (above the design angle), got {}", l.angle_max_rad),
+                );
+            }
+            positive("lever.stop_stiffness_nm_per_rad", l.stop_stiffness_nm_per_rad)?;
+            non_negative("lever.stop_damping_nms_per_rad", l.stop_damping_nms_per_rad)?;
         }
         if let Some(p) = &self.payload {
             positive("payload.mass", p.mass)?;
@@ -666,5 +723,31 @@ mod tests {
 
         let e = Rig::from_json("{\"name\": 3}").unwrap_err();
         assert!(e.field.contains("json line 1"), "{e}");
+
+        for (min, max, field) in [(0.1, 0.3, "lever.angle_min_rad"), (-0.3, 0.0, "lever.angle_max_rad")] {
+            let mut rig = Rig::default_rig();
+            let l = rig.lever.as_mut().unwrap();
+            (l.angle_min_rad, l.angle_max_rad) = (min, max);
+            let e = rig.validate().unwrap_err();
+            assert_eq!(e.field, field);
+            let bad = if field.ends_with("min_rad") { min } else { max };
+            assert!(e.message.contains(&bad.to_string()), "{e}");
+        }
+    }
+
+    /// The default stops are where a line to the lever turns radial in the default rig: the dead-end span to
+    /// sheave 12 (lever up) and the CTW line to its fairlead (lever down), from the rig's own offsets.
+    #[test]
+    fn default_stops_follow_the_default_geometry() {
+        let rig = Rig::default_rig();
+        let l = rig.lever.as_ref().unwrap();
+        let offset_z = |id: &str| rig.points.iter().find(|p| p.id == id).unwrap().offset.unwrap()[2];
+        let rel = |id: &str| rig.points.iter().find(|p| p.id == id).unwrap().relative_to.clone().unwrap();
+        assert_eq!(rel("s12"), "lever.B");
+        assert_eq!(rel("ctw_fairlead"), "lever.C");
+        let up = -(offset_z("s12") / l.attachments["B"]).atan();
+        let down = (-offset_z("ctw_fairlead") / l.attachments["C"]).atan();
+        assert!((l.angle_min_rad - up).abs() < 1e-15, "{} vs {up}", l.angle_min_rad);
+        assert!((l.angle_max_rad - down).abs() < 1e-15, "{} vs {down}", l.angle_max_rad);
     }
 }

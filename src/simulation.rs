@@ -138,6 +138,33 @@ pub struct Monitors {
     /// Largest electrical power of the real winch, W.
     #[serde(default)]
     pub ctw_peak_power_w: f64,
+    /// Whether the lever was beyond a rotation limit (on a stop) at the last accepted step.
+    #[serde(default)]
+    pub lever_at_stop: bool,
+    /// Stop contacts of the lever (within limits -> on a stop transitions).
+    #[serde(default)]
+    pub lever_stop_events: u64,
+    /// Whether any hoist span was slack at the last accepted step.
+    #[serde(default)]
+    pub hoist_slack: bool,
+    /// Slack events of the hoist wire (taut -> slack transitions).
+    #[serde(default)]
+    pub hoist_slack_events: u64,
+    /// Energy dissipated by the lever stops' damping since initialisation, J.
+    #[serde(default)]
+    pub stop_energy_j: f64,
+    /// Work the winch did on the mechanism since initialisation, J: ideal winch `-F d(line length)` summed
+    /// over the accepted steps (exact for the force held within a step), real winch `-(F_motor + b s') s'`
+    /// on the drum (trapezoidal); positive when the winch delivers energy (hauls in), negative when it absorbs it.
+    #[serde(default)]
+    pub winch_work_j: f64,
+    /// Mechanical energy at initialisation (kinetic, strain, gravity, stops; without the ideal winch lines'
+    /// potential, whose change is the winch's work), J.
+    #[serde(default)]
+    pub mechanical0_j: f64,
+    /// Stop damping power and real-winch power at the last accepted step (W), and the ideal lines' lengths (m).
+    #[serde(default)]
+    last_stop_winch: Option<(f64, f64, Vec<f64>)>,
 }
 
 /// Everything that evolves, apart from the integrator state (kept separately so it can be borrowed).
@@ -156,6 +183,7 @@ pub struct Plant {
     stats_start_time: f64,
     ef_spans: Option<std::ops::Range<usize>>,
     ef_anchor_span: Option<usize>,
+    hoist_spans: Option<std::ops::Range<usize>>,
     energy_audit: bool,
 }
 
@@ -197,6 +225,20 @@ impl SecondOrderSystem for Plant {
             if let Some(a) = self.ef_anchor_span {
                 self.monitors.ef_peak_tension_n = self.monitors.ef_peak_tension_n.max(self.ws.span_tension[a]);
             }
+        }
+        if let Some(r) = self.hoist_spans.clone() {
+            let slack = r.into_iter().any(|s| self.ws.span_tension[s] <= 0.0);
+            if slack && !self.monitors.hoist_slack {
+                self.monitors.hoist_slack_events += 1;
+            }
+            self.monitors.hoist_slack = slack;
+        }
+        if self.mech.lever_dof.is_some() {
+            let at_stop = self.ws.lever_stop.penetration_rad > 0.0;
+            if at_stop && !self.monitors.lever_at_stop {
+                self.monitors.lever_stop_events += 1;
+            }
+            self.monitors.lever_at_stop = at_stop;
         }
         if t >= self.stats_start_time {
             let frame = self.trajectory.frame_at(t);
@@ -261,14 +303,32 @@ impl Plant {
             0.0
         };
         let (p_loss, p_damp) = (self.ws.loss_power_w, self.ws.damping_power_w);
+        let p_stop = self.ws.lever_stop.damping_power_w;
+        // the real winch's motor and drum friction on the drum; the ideal lines by their lengths
+        let p_winch = self.mech.real_winch.as_ref().map_or(0.0, |w| {
+            let s = v[w.dof];
+            -(self.ws.winch.motor.force_n + w.settings.drum_friction_nspm * s) * s
+        });
+        let lengths: Vec<f64> = self.ws.line_length.clone();
+        let ideal = |li: usize| self.mech.real_winch.as_ref().is_none_or(|w| w.line != li);
         let m = &mut self.monitors;
         if let Some((t0, l0, d0, v0)) = m.last_power {
             let dt = t - t0;
             m.loss_energy_j += 0.5 * dt * (l0 + p_loss);
             m.damping_energy_j += 0.5 * dt * (d0 + p_damp);
             m.vessel_work_j += 0.5 * dt * (v0 + p_vessel);
+            if let Some((s0, w0, len0)) = &m.last_stop_winch {
+                m.stop_energy_j += 0.5 * dt * (s0 + p_stop);
+                m.winch_work_j += 0.5 * dt * (w0 + p_winch);
+                for (li, line) in self.mech.lines.iter().enumerate() {
+                    if ideal(li) && li < len0.len() {
+                        m.winch_work_j -= line.tension_n * (lengths[li] - len0[li]);
+                    }
+                }
+            }
         }
         m.last_power = Some((t, p_loss, p_damp, p_vessel));
+        m.last_stop_winch = Some((p_stop, p_winch, lengths));
     }
 
     fn tip_at(&self, frame: &VesselFrame) -> (Vector3<f64>, Vector3<f64>) {
@@ -337,6 +397,29 @@ pub struct Observation {
     pub tip_sda: f64,
     /// `1 - payload_sda / tip_sda`.
     pub performance: f64,
+    /// The lever is beyond a rotation limit (on a stop), from the last accepted step.
+    pub lever_at_stop: bool,
+    /// Lever stop contacts since initialisation.
+    pub lever_stop_count: u64,
+    /// Contact moment of the stops on the lever now, positive in the direction of a positive lever angle, N m.
+    pub lever_stop_moment_nm: f64,
+    /// Any hoist span slack, from the last accepted step.
+    pub hoist_slack: bool,
+    /// Hoist slack events since initialisation.
+    pub hoist_slack_count: u64,
+    /// Work the vessel did on the mechanism since initialisation (0 without the energy audit), J.
+    pub energy_vessel_work_j: f64,
+    /// Mechanical energy now minus at initialisation (kinetic, strain, gravity, stop springs), J.
+    pub energy_mechanical_j: f64,
+    /// Energy dissipated by the wires' damping since initialisation, J.
+    pub energy_wire_damping_j: f64,
+    /// Energy dissipated by the lever stops' damping since initialisation, J.
+    pub energy_stop_damping_j: f64,
+    /// Work the winch did on the mechanism since initialisation (positive delivered, negative absorbed), J.
+    pub energy_winch_j: f64,
+    /// `vessel work + winch work - mechanical change - wire damping - losses - stop damping` (0 without the
+    /// energy audit), J.
+    pub energy_residual_j: f64,
 }
 
 /// An error while simulating.
@@ -414,6 +497,7 @@ impl Simulation {
         let mut ws = mech.workspace();
         let v0 = mech.rigid_velocities(&mut ws, &frame);
         let ef_spans = mech.spans_of_role(WireRole::EarthFixed);
+        let hoist_spans = mech.spans_of_role(WireRole::Hoist);
         let ef_anchor_span = ef_spans.clone().and_then(|r| r.last());
         let mut locked = vec![false; n];
         if let Some(d) = mech.lever_dof {
@@ -431,6 +515,7 @@ impl Simulation {
             stats_start_time: config.stats_start_time,
             ef_spans,
             ef_anchor_span,
+            hoist_spans,
             energy_audit: config.energy_audit,
         };
         let mut integrator = GeneralisedAlpha::new(n, config.solver);
@@ -449,11 +534,17 @@ impl Simulation {
             ctw_length0: 0.0,
         };
         sim.ctw_length0 = sim.ctw_length_and_rate().0;
+        let e0 = sim.energy();
+        sim.plant.monitors.mechanical0_j = e0.total_j() - e0.lines_j;
         sim.plant.monitors.payload_z = RunningStats::default();
+        let q = sim.state.q.clone();
+        let v = sim.state.v.clone();
         if t0 >= config.stats_start_time {
-            let q = sim.state.q.clone();
-            let v = sim.state.v.clone();
             sim.plant.accepted(t0, &q, &v);
+        } else {
+            // the energy sums start at initialisation whatever the statistics' start (`energy()` just
+            // evaluated the initial state)
+            sim.plant.account_energy(t0, &q, &v);
         }
         Ok(sim)
     }
@@ -607,6 +698,24 @@ impl Simulation {
         o.vessel_force_n = fv.into();
         o.vessel_moment_nm = mv.into();
         let m = &self.plant.monitors;
+        o.lever_at_stop = m.lever_at_stop;
+        o.lever_stop_count = m.lever_stop_events;
+        o.lever_stop_moment_nm = ws.lever_stop.moment_nm;
+        o.hoist_slack = m.hoist_slack;
+        o.hoist_slack_count = m.hoist_slack_events;
+        let en = mech.energy_evaluated(ws, &frame, &q, &v);
+        o.energy_mechanical_j = en.total_j() - en.lines_j - m.mechanical0_j;
+        o.energy_wire_damping_j = m.damping_energy_j;
+        o.energy_stop_damping_j = m.stop_energy_j;
+        o.energy_winch_j = m.winch_work_j;
+        if self.plant.energy_audit {
+            o.energy_vessel_work_j = m.vessel_work_j;
+            o.energy_residual_j = m.vessel_work_j + m.winch_work_j
+                - o.energy_mechanical_j
+                - m.damping_energy_j
+                - m.loss_energy_j
+                - m.stop_energy_j;
+        }
         o.payload_sda = m.payload_z.sda();
         o.tip_sda = m.tip_z.sda();
         o.performance = if o.tip_sda > 0.0 { 1.0 - o.payload_sda / o.tip_sda } else { 0.0 };
