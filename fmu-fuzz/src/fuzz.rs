@@ -243,6 +243,18 @@ pub fn message_class(msg: &str) -> String {
     s
 }
 
+/// Peak resident set size of this process so far (`VmHWM` of `/proc/self/status`), kB; 0 if unknown.
+pub fn peak_rss_kb() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1).and_then(|x| x.parse::<u64>().ok()))
+        })
+        .unwrap_or(0)
+}
+
 /// Resident set size of this process, kB (Linux `/proc/self/statm`; 0 elsewhere).
 pub fn rss_kb() -> u64 {
     let page_kb = 4; // x86_64 / aarch64 Linux default page size, 4 KiB

@@ -170,7 +170,43 @@ fn hoist_wire_slack_when_the_vessel_drops_faster_than_gravity() {
     if s.stopped.is_none() {
         assert_eq!(s.min[idx(&d, "hoist_wire.tension")], 0.0, "the hoist wire goes slack");
         assert!(s.max[idx(&d, "hoist_wire.tension")] > 0.0);
+        let count = desc.by_name("hoist.slack_count").expect("Integer output hoist.slack_count").value_reference;
+        let n = d.slave().get_integer(&[count]).expect("count readable")[0];
+        println!("  hoist.slack_count {n}");
+        assert!(n >= 1, "hoist.slack_count did not count the slack");
     }
+}
+
+/// A light payload (70 t instead of 720 t) with the compensator engaged in a violent sea (Hs 6 m): the hoist
+/// goes slack and is counted (`hoist.slack`, `hoist.slack_count`), outputs stay finite; or the step is
+/// refused with a message.
+#[test]
+fn hoist_slack_with_a_light_payload_in_a_violent_sea() {
+    let (lib, desc) = common::load();
+    let flag = desc.by_name("hoist.slack").expect("Boolean output hoist.slack").value_reference;
+    let count = desc.by_name("hoist.slack_count").expect("Integer output hoist.slack_count").value_reference;
+    let sea = IrregularSea::jonswap(6.0, 10.0, 3.3, 120, 5);
+    let params = [("payload.mass", 70e3)];
+    let mut d = Driver::with_logging(&lib, &desc, "light", &params, &sea.at(0.0), true).expect("initialise");
+    let (mut slack_steps, mut n) = (0, 0);
+    for _ in 0..1500 {
+        let t = d.t;
+        let r = d.step(&sea.at(t), 0.1);
+        if r.status != fmi2OK {
+            assert!(r.status == fmi2Discard || r.status == fmi2Error, "{}", r.status.name());
+            assert!(!r.messages.is_empty());
+            println!("light payload: stopped at t = {t}: {}", r.messages[0].message);
+            break;
+        }
+        let o = r.outputs.expect("outputs");
+        assert!(o.iter().all(|x| x.is_finite()), "non-finite output with fmi2OK at t = {}", r.t);
+        slack_steps += d.slave().get_boolean(&[flag]).expect("flag")[0] as usize;
+        let c = d.slave().get_integer(&[count]).expect("count")[0];
+        assert!(c >= n, "hoist.slack_count went down");
+        n = c;
+    }
+    println!("light payload, Hs 6 m: hoist slack {slack_steps} steps, {n} events, until t = {:.1} s", d.t);
+    assert!(slack_steps > 0 && n >= 1, "the hoist never went slack ({slack_steps} steps, {n} events)");
 }
 
 #[test]
@@ -184,25 +220,69 @@ fn ef_slack_flag_and_count_agree() {
     assert_eq!(s.flag_without_count, 0, "steps where the slack flag rose without the count");
 }
 
+/// A slow 12 m heave (30 s period): far more motion than the lever can follow (it would need several
+/// radians). The lever is carried onto its stops: `lever.at_stop` rises, `lever.stop_count` counts, the stop
+/// moment is reported, every output stays finite; or the step is refused with a message.
 #[test]
-#[ignore = "src/fmu.rs: no lever-stop flag yet (needs Boolean output lever.at_stop, Integer output lever.stop_count, parameters lever.angle_min/lever.angle_max)"]
 fn lever_reaching_a_stop_is_flagged() {
+    use efhc::fmi2::{Causality, VarType};
     let (lib, desc): (_, FmuDescription) = common::load();
     let flag = desc.by_name("lever.at_stop").expect("Boolean output lever.at_stop").value_reference;
-    // a slow 12 m heave: far more hoist wire than the lever can pay out
+    let count = desc.by_name("lever.stop_count").expect("Integer output lever.stop_count").value_reference;
+    let moment = desc.real_vr("lever.stop_moment");
+    let limits = [desc.real_vr("lever.angle_min"), desc.real_vr("lever.angle_max")];
+    let angle = desc.real_vr("lever.angle");
+    let outs = desc.vrs(VarType::Real, Causality::Output);
     let m = |t: f64| regular_heave(12.0, 30.0, t);
     let mut d = Driver::with_logging(&lib, &desc, "stop", &[], &m(0.0), true).expect("initialise");
-    let mut flagged = false;
+    let lim = d.slave().get_real(&limits).expect("limits");
+    assert!(lim[0] < 0.0 && lim[1] > 0.0, "{lim:?}");
+    let (mut flagged, mut last_count, mut peak_moment, mut lo, mut hi) = (0, 0, 0.0f64, 0.0f64, 0.0f64);
     for _ in 0..600 {
         let t = d.t;
         let r = d.step(&m(t), 0.05);
         if r.status != fmi2OK {
-            assert!(!r.messages.is_empty());
+            assert!(r.status == fmi2Discard || r.status == fmi2Error, "{}", r.status.name());
+            assert!(!r.messages.is_empty(), "{} without a message", r.status.name());
+            println!("stopped at t = {t}: {}", r.messages[0].message);
             return;
         }
-        flagged |= d.slave().get_boolean(&[flag]).expect("flag readable")[0];
+        let v = d.slave().get_real(&outs).expect("outputs");
+        assert!(v.iter().all(|x| x.is_finite()), "fmi2OK with a non-finite output at t = {}", r.t);
+        let at = d.slave().get_boolean(&[flag]).expect("flag readable")[0];
+        let n = d.slave().get_integer(&[count]).expect("count readable")[0];
+        assert!(n >= last_count, "lever.stop_count went down at t = {}", r.t);
+        assert!(!at || n > 0, "flag without a count at t = {}", r.t);
+        last_count = n;
+        flagged += at as usize;
+        let x = d.slave().get_real(&[moment, angle]).expect("moment, angle");
+        peak_moment = peak_moment.max(x[0].abs());
+        (lo, hi) = (lo.min(x[1]), hi.max(x[1]));
     }
-    assert!(flagged, "lever.at_stop never set");
+    println!(
+        "12 m / 30 s heave: lever {lo:.4} .. {hi:.4} rad (limits {:.4} .. {:.4}), {flagged} steps at a stop, {last_count} contacts, peak stop moment {peak_moment:.3e} N m",
+        lim[0], lim[1]
+    );
+    assert!(flagged > 0, "lever.at_stop never set");
+    assert!(last_count >= 2, "both stops reached in one cycle, got {last_count} contacts");
+    assert!(peak_moment > 0.0, "lever.stop_moment stayed zero");
+    // within the limits plus a small penetration (1e10 N m/rad stops)
+    assert!(lo > lim[0] - 0.05 && hi < lim[1] + 0.05, "lever {lo} .. {hi} far beyond the stops {lim:?}");
+}
+
+/// `lever.angle_min` / `lever.angle_max` that do not bracket the design angle are refused, naming the value.
+#[test]
+fn lever_limits_must_bracket_zero() {
+    use efhc::fmi2::dynlib::Fmi2Slave;
+    let (lib, desc) = common::load();
+    for (name, bad) in [("lever.angle_min", 0.1), ("lever.angle_max", -0.2), ("lever.angle_max", 0.0)] {
+        let slave = Fmi2Slave::instantiate(&lib, "limits", &desc.guid, None, true, false).unwrap();
+        assert_eq!(slave.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(slave.set_real(&[desc.real_vr(name)], &[bad]), fmi2Error, "{name} = {bad}");
+        let log = slave.take_log();
+        let msg = &log.last().expect("a message").message;
+        assert!(msg.contains(name) && msg.contains(&bad.to_string()), "{msg}");
+    }
 }
 
 /// Regression (found by the fuzzer): an absurd but finite vessel input (1e308, e.g. an

@@ -5,19 +5,22 @@
 //! beyond the tolerances below, or RSS grows by more than 2 MB after the first hour.
 //!
 //! ```text
-//! cargo run --release -p fmu-fuzz --bin long-run -- --hours 24 --hs 2.5 --tp 9 --h 0.1
+//! cargo run --release -p fmu-fuzz --bin long-run -- --hours 24 --hs 2.5 --tp 9 --h 0.1 [--audit 0]
 //! ```
 //!
 //! Tolerances (stated, not tuned to a result): payload height 5 mm, lever angle 1e-3 rad,
-//! EF wire tension 0.5 % of its static value. Energy balance: checked only if the FMU has
-//! the outputs `energy.vessel_work`, `energy.mechanical`, `energy.damping`, `ctw.work` and
-//! `losses.energy` (J): `vessel_work + ctw_work - d(mechanical) - damping - losses` within
-//! 1 % of the vessel work; otherwise the missing names are listed.
+//! EF wire tension 0.5 % of its static value. Energy balance (with the fixed parameter
+//! `energy.audit` on): from the outputs `energy.vessel_work`, `energy.winch`,
+//! `energy.mechanical`, `energy.wire_damping`, `energy.losses`, `energy.stop_damping` (J since
+//! initialisation), `vessel_work + winch - mechanical - wire_damping - losses - stop_damping`
+//! within 1 % of the dissipation (and equal to the FMU's `energy.residual`); if the FMU lacks
+//! them, the missing names are listed. Memory: current and peak RSS after hour 1 and at the end;
+//! the current RSS may not grow by more than 2 MB after hour 1.
 
 use efhc::fmi2::dynlib::Fmi2Library;
 use efhc::fmi2::types::*;
 use fmu_fuzz::drive::Driver;
-use fmu_fuzz::fuzz::rss_kb;
+use fmu_fuzz::fuzz::{peak_rss_kb, rss_kb};
 use fmu_fuzz::sea::{IrregularSea, VesselState};
 use fmu_fuzz::target::{find_fmu_library, FmuDescription};
 use std::path::PathBuf;
@@ -53,13 +56,25 @@ fn main() {
     let desc = FmuDescription::efhc_default();
     let sea = IrregularSea::jonswap(hs, tp, 3.3, 200, seed);
     let still = VesselState::default();
-    let mut d = Driver::new(&lib, &desc, "long", &[], &still).unwrap_or_else(|e| {
+    // --audit 0 runs without the energy audit (vessel work and residual are then 0: the balance fails)
+    let audit_on: u8 = arg(&args, "--audit", 1);
+    let audit: Vec<(&str, f64)> =
+        if desc.by_name("energy.audit").is_some() { vec![("energy.audit", audit_on as f64)] } else { vec![] };
+    let mut d = Driver::new(&lib, &desc, "long", &audit, &still).unwrap_or_else(|e| {
         eprintln!("long-run: {e}");
         std::process::exit(2)
     });
     let names = ["payload.position.z", "lever.angle", "ef_wire.tension", "hoist_wire.tension", "ctw.payout"];
     let idx: Vec<usize> = names.iter().map(|n| d.output_index(n).expect("output")).collect();
-    let energy_names = ["energy.vessel_work", "energy.mechanical", "energy.damping", "ctw.work", "losses.energy"];
+    let energy_names = [
+        "energy.vessel_work",
+        "energy.winch",
+        "energy.mechanical",
+        "energy.wire_damping",
+        "energy.losses",
+        "energy.stop_damping",
+        "energy.residual",
+    ];
     let energy_idx: Vec<Option<usize>> = energy_names.iter().map(|n| d.output_index(n)).collect();
     let mut failures: Vec<String> = Vec::new();
     let t0 = Instant::now();
@@ -90,6 +105,7 @@ fn main() {
     let rss0 = rss_kb();
     println!("RSS after the still start: {rss0} kB");
     let mut rss_hour1 = rss0;
+    let mut peak_hour1 = peak_rss_kb();
     let mut rss_max_after_hour1 = 0;
     let whole = hours.floor() as u64;
     let t_sea0 = d.t;
@@ -101,12 +117,14 @@ fn main() {
         let rss = rss_kb();
         if hour == 0 {
             rss_hour1 = rss;
+            peak_hour1 = peak_rss_kb();
         } else {
             rss_max_after_hour1 = rss_max_after_hour1.max(rss);
         }
         println!(
-            "hour {:>3}: RSS {rss} kB, {:.0} s wall, payload z {:.4} m, lever {:.4} rad",
+            "hour {:>3}: RSS {rss} kB (peak {} kB), {:.0} s wall, payload z {:.4} m, lever {:.4} rad",
             hour + 1,
+            peak_rss_kb(),
             t0.elapsed().as_secs_f64(),
             last[idx[0]],
             last[idx[1]]
@@ -171,22 +189,40 @@ fn main() {
         }
         if missing.is_empty() {
             let e = |k: usize| eq1[energy_idx[k].expect("present")];
-            let e0 = |k: usize| eq0[energy_idx[k].expect("present")];
-            let residual = (e(0) - e0(0)) + (e(3) - e0(3)) - (e(1) - e0(1)) - (e(2) - e0(2)) - (e(4) - e0(4));
+            let dissipated = e(3) + e(4) + e(5);
+            let residual = e(0) + e(1) - e(2) - e(3) - e(4) - e(5);
             println!(
-                "energy balance residual {residual:.4e} J ({:.3} % of the vessel work)",
-                100.0 * residual / (e(0) - e0(0)).abs().max(1.0)
+                "energy balance: vessel work {:.4e} J + winch {:.4e} J = change {:.4e} J + wire damping {:.4e} J + losses {:.4e} J + stop damping {:.4e} J + residual {residual:.4e} J",
+                e(0), e(1), e(2), e(3), e(4), e(5)
             );
-            if residual.abs() > 0.01 * (e(0) - e0(0)).abs() {
-                failures.push("energy balance beyond 1 % of the vessel work".into());
+            println!(
+                "energy residual {residual:.4e} J = {:.3} % of the dissipation ({:.3} % of the vessel work); FMU's energy.residual {:.4e} J",
+                100.0 * residual / dissipated.abs().max(1.0),
+                100.0 * residual / e(0).abs().max(1.0),
+                e(6)
+            );
+            if residual.abs() > 0.01 * dissipated.abs() {
+                failures.push("energy balance beyond 1 % of the dissipation".into());
+            }
+            if (residual - e(6)).abs() > 1e-9 * dissipated.abs().max(1.0) {
+                failures.push(format!("energy.residual {} differs from the components' {residual}", e(6)));
             }
         } else {
             println!("energy balance: not checked, the FMU lacks the outputs {missing:?}");
         }
+        let count =
+            |n: &str| desc.by_name(n).and_then(|v| d.slave().get_integer(&[v.value_reference]).ok()).map(|x| x[0]);
+        println!(
+            "events: lever stop contacts {:?}, hoist slack {:?}, EF slack {:?}",
+            count("lever.stop_count"),
+            count("hoist.slack_count"),
+            count("ef_wire.slack_count")
+        );
     }
     let _ = last;
     let growth = rss_max_after_hour1.saturating_sub(rss_hour1);
     println!("RSS: {rss0} kB after the still start, {rss_hour1} kB after hour 1, max {rss_max_after_hour1} kB later (growth {growth} kB)");
+    println!("peak RSS (VmHWM): {peak_hour1} kB after hour 1, {} kB at the end", peak_rss_kb());
     if whole > 1 && growth > 2048 {
         failures.push(format!("RSS grew by {growth} kB after the first hour"));
     }
