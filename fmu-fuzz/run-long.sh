@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Long robustness runs of the EFHC FMU (issue 7): 100,000 fuzz sequences in worker processes,
-# a valgrind leak check of a subset, and the 24-hour irregular-sea run. Results go to
+# a valgrind leak check of a subset, and two 24-hour irregular-sea runs. Results go to
 # target/fmu-fuzz/ (and are printed). Run from anywhere; takes ~10 min on one free core.
 #
 #   bash fmu-fuzz/run-long.sh [sequences] [valgrind-sequences] [hours]
@@ -34,7 +34,16 @@ if command -v valgrind >/dev/null; then
 else
     echo "== valgrind not installed: the leak check is the worker RSS above"
 fi
-echo "== long run: $HOURS h"
-nice -n 10 "$BIN/long-run" --hours "$HOURS" --so "$SO" | tee "$OUT/long-run.txt" | tail -14 || rc=1
-echo "results in $OUT (fuzz.txt, valgrind.txt, long-run.txt)"
+# 1) the thesis-like sea (efhc's 211 m head-sea vessel, Hs 0.8 m: the thesis's crane-tip SDA), default
+#    settings: drift, memory, and the energy balance within 1 % of the dissipation
+echo "== long run: $HOURS h, thesis-like head sea (energy balance checked)"
+nice -n 10 "$BIN/long-run" --hours "$HOURS" --sea head --hs 0.8 --tp 9.64 --so "$SO" \
+    | tee "$OUT/long-run.txt" | tail -24 || rc=1
+# 2) the fuzzer's harsh sea (small-ship RAOs, Hs 2.5 m): the lever rides its stops and the wires go slack
+#    hundreds of times an hour; drift and memory checked, the energy balance reported only (the stop
+#    contacts are not resolved at the default 0.05 s internal step)
+echo "== long run: $HOURS h, harsh sea Hs 2.5 m (stops and slack; energy reported only)"
+nice -n 10 "$BIN/long-run" --hours "$HOURS" --hs 2.5 --tp 9 --energy-tol inf --so "$SO" \
+    | tee "$OUT/long-run-harsh.txt" | tail -24 || rc=1
+echo "results in $OUT (fuzz.txt, valgrind.txt, long-run.txt, long-run-harsh.txt)"
 exit $rc

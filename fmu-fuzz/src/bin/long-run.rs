@@ -5,7 +5,7 @@
 //! beyond the tolerances below, or RSS grows by more than 2 MB after the first hour.
 //!
 //! ```text
-//! cargo run --release -p fmu-fuzz --bin long-run -- --hours 24 --hs 2.5 --tp 9 --h 0.1 [--audit 0]
+//! cargo run --release -p fmu-fuzz --bin long-run -- --hours 24 --hs 2.5 --tp 9 --h 0.1 [--sea fuzz|head] [--audit 0] [--max-step 0.005] [--energy-tol 1]
 //! ```
 //!
 //! Tolerances (stated, not tuned to a result): payload height 5 mm, lever angle 1e-3 rad,
@@ -13,12 +13,13 @@
 //! `energy.audit` on): from the outputs `energy.vessel_work`, `energy.winch`,
 //! `energy.mechanical`, `energy.wire_damping`, `energy.losses`, `energy.stop_damping` (J since
 //! initialisation), `vessel_work + winch - mechanical - wire_damping - losses - stop_damping`
-//! within 1 % of the dissipation (and equal to the FMU's `energy.residual`); if the FMU lacks
+//! within `--energy-tol` (default 1) % of the dissipation (and equal to the FMU's `energy.residual`); if the FMU lacks
 //! them, the missing names are listed. Memory: current and peak RSS after hour 1 and at the end;
 //! the current RSS may not grow by more than 2 MB after hour 1.
 
 use efhc::fmi2::dynlib::Fmi2Library;
 use efhc::fmi2::types::*;
+use efhc::sea::{HeadSeaVessel, Jonswap};
 use fmu_fuzz::drive::Driver;
 use fmu_fuzz::fuzz::{peak_rss_kb, rss_kb};
 use fmu_fuzz::sea::{IrregularSea, VesselState};
@@ -32,6 +33,27 @@ fn arg<T: std::str::FromStr>(args: &[String], name: &str, default: T) -> T {
         .and_then(|i| args.get(i + 1))
         .map(|v| v.parse().unwrap_or_else(|_| panic!("{name}: cannot parse '{v}'")))
         .unwrap_or(default)
+}
+
+/// `w(t) m(t)` with the product rule for its rates, for a smooth ramp `w` with rates `dw`, `ddw`.
+fn blend(m: &VesselState, w: f64, dw: f64, ddw: f64) -> VesselState {
+    let mut s = VesselState::default();
+    for k in 0..3 {
+        s.pos[k] = w * m.pos[k];
+        s.vel[k] = w * m.vel[k] + dw * m.pos[k];
+        s.acc[k] = w * m.acc[k] + 2.0 * dw * m.vel[k] + ddw * m.pos[k];
+    }
+    s
+}
+
+/// Half-cosine ramp from 0 to 1 over `dur` seconds from `t0`: value, rate, second rate.
+fn ramp(t: f64, t0: f64, dur: f64) -> (f64, f64, f64) {
+    let x = ((t - t0) / dur).clamp(0.0, 1.0);
+    if x >= 1.0 {
+        return (1.0, 0.0, 0.0);
+    }
+    let p = std::f64::consts::PI;
+    (0.5 * (1.0 - (p * x).cos()), 0.5 * p / dur * (p * x).sin(), 0.5 * (p / dur).powi(2) * (p * x).cos())
 }
 
 fn main() {
@@ -54,13 +76,39 @@ fn main() {
         std::process::exit(2)
     });
     let desc = FmuDescription::efhc_default();
-    let sea = IrregularSea::jonswap(hs, tp, 3.3, 200, seed);
+    // --sea fuzz (default): the fuzzer's small-ship RAOs (pitch the full wave slope, roll 0.4 of it), far
+    // harsher than the design sea for a given Hs; --sea head: efhc's head-sea vessel (211 m, heave and
+    // pitch with the ship-length reduction), whose Hs 0.8 m gives the thesis's crane-tip SDA of 0.54 m
+    let sea_kind: String = arg(&args, "--sea", "fuzz".to_string());
+    let fuzz_sea = IrregularSea::jonswap(hs, tp, 3.3, 200, seed);
+    let head_sea = HeadSeaVessel::new(Jonswap { hs, tp, gamma: 3.3 }, 211.0, 200, seed);
+    let sea = |t: f64| -> VesselState {
+        match sea_kind.as_str() {
+            "head" => {
+                let m = head_sea.motion(t);
+                VesselState {
+                    pos: [m.position[2], m.orientation[0], m.orientation[1]],
+                    vel: [m.velocity[2], m.angular_velocity[0], m.angular_velocity[1]],
+                    acc: [m.acceleration[2], m.angular_acceleration[0], m.angular_acceleration[1]],
+                }
+            }
+            "fuzz" => fuzz_sea.at(t),
+            other => panic!("--sea {other}: fuzz or head"),
+        }
+    };
     let still = VesselState::default();
     // --audit 0 runs without the energy audit (vessel work and residual are then 0: the balance fails)
     let audit_on: u8 = arg(&args, "--audit", 1);
-    let audit: Vec<(&str, f64)> =
+    let mut params: Vec<(&str, f64)> =
         if desc.by_name("energy.audit").is_some() { vec![("energy.audit", audit_on as f64)] } else { vec![] };
-    let mut d = Driver::new(&lib, &desc, "long", &audit, &still).unwrap_or_else(|e| {
+    // --max-step s: the FMU's solver.max_step (default: the FMU's own, 0.05 s)
+    let max_step: f64 = arg(&args, "--max-step", 0.0);
+    // --energy-tol %: largest energy residual accepted, in % of the dissipation (inf: report only)
+    let energy_tol: f64 = arg(&args, "--energy-tol", 1.0);
+    if max_step > 0.0 {
+        params.push(("solver.max_step", max_step));
+    }
+    let mut d = Driver::new(&lib, &desc, "long", &params, &still).unwrap_or_else(|e| {
         eprintln!("long-run: {e}");
         std::process::exit(2)
     });
@@ -100,7 +148,10 @@ fn main() {
         }
         last
     };
-    println!("long-run: {} | Hs {hs} m, Tp {tp} s, {hours} h, h = {h} s, seed {seed}", so.display());
+    println!(
+        "long-run: {} | {sea_kind} sea, Hs {hs} m, Tp {tp} s, {hours} h, h = {h} s, seed {seed}, parameters {params:?}",
+        so.display()
+    );
     let eq0 = run(&mut d, &|_| still, 60.0, &mut failures).expect("still start");
     let rss0 = rss_kb();
     println!("RSS after the still start: {rss0} kB");
@@ -112,7 +163,12 @@ fn main() {
     let mut last = eq0.clone();
     for hour in 0..whole.max(1) {
         let dur = if whole == 0 { hours * 3600.0 } else { 3600.0 };
-        let Some(o) = run(&mut d, &|t| sea.at(t - t_sea0), dur, &mut failures) else { break };
+        // the sea ramps in over its first 120 s
+        let ramped = |t: f64| {
+            let (w, dw, ddw) = ramp(t, t_sea0, 120.0);
+            blend(&sea(t - t_sea0), w, dw, ddw)
+        };
+        let Some(o) = run(&mut d, &ramped, dur, &mut failures) else { break };
         last = o;
         let rss = rss_kb();
         if hour == 0 {
@@ -136,20 +192,8 @@ fn main() {
     // taper the sea to still water over 120 s, then hold still for 600 s
     let t_taper = d.t;
     let taper = |t: f64| {
-        let x = ((t - t_taper) / 120.0).clamp(0.0, 1.0);
-        let w = 0.5 * (1.0 + (std::f64::consts::PI * x).cos());
-        let dw = -0.5 * std::f64::consts::PI / 120.0 * (std::f64::consts::PI * x).sin();
-        let m = sea.at(t - t_sea0);
-        let mut s = VesselState::default();
-        if x < 1.0 {
-            for k in 0..3 {
-                // product rule for the tapered motion w(t) * m(t)
-                s.pos[k] = w * m.pos[k];
-                s.vel[k] = w * m.vel[k] + dw * m.pos[k];
-                s.acc[k] = w * m.acc[k] + 2.0 * dw * m.vel[k];
-            }
-        }
-        s
+        let (w, dw, ddw) = ramp(t, t_taper, 120.0);
+        blend(&sea(t - t_sea0), 1.0 - w, -dw, -ddw)
     };
     if failures.is_empty() {
         run(&mut d, &taper, 120.0, &mut failures);
@@ -201,8 +245,8 @@ fn main() {
                 100.0 * residual / e(0).abs().max(1.0),
                 e(6)
             );
-            if residual.abs() > 0.01 * dissipated.abs() {
-                failures.push("energy balance beyond 1 % of the dissipation".into());
+            if residual.abs() > energy_tol / 100.0 * dissipated.abs() {
+                failures.push(format!("energy balance beyond {energy_tol} % of the dissipation"));
             }
             if (residual - e(6)).abs() > 1e-9 * dissipated.abs().max(1.0) {
                 failures.push(format!("energy.residual {} differs from the components' {residual}", e(6)));
