@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="efhc" guid="{1c07e1b9-891a-00d0-d679-134f4cc2a1bb}" description="Earth-fixed heave compensator: crane hoist reeving, lever transmission, earth-fixed wire and constant-tension winch (Ouwehand 2020)" version="0.1.0" license="MIT" generationTool="efhc-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="efhc" guid="{a2b42b8f-96fc-516f-73b0-a4693baaa208}" description="Earth-fixed heave compensator: crane hoist reeving, lever transmission, earth-fixed wire and constant-tension winch (Ouwehand 2020)" version="0.1.0" license="MIT" generationTool="efhc-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="efhc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -166,7 +166,7 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 25 -->
-    <ScalarVariable name="energy.audit" valueReference="8" description="integrate the vessel&apos;s work for energy.vessel_work and energy.residual: one extra force evaluation per internal step (about a third more time per step); false: both are reported as 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="energy.audit" valueReference="8" description="integrate the vessel&apos;s work for energy.vessel_work and energy.residual: one extra force evaluation per internal step (about 10 % more time per step in the thesis-like sea); false: both are reported as 0" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- Index 26 -->

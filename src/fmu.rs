@@ -828,7 +828,7 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
         Variable::boolean("energy.audit", 8, C::Parameter, V::Fixed)
             .with_initial(Initial::Exact)
             .with_start(Start::Boolean(false))
-            .with_description("integrate the vessel's work for energy.vessel_work and energy.residual: one extra force evaluation per internal step (about a third more time per step); false: both are reported as 0"),
+            .with_description("integrate the vessel's work for energy.vessel_work and energy.residual: one extra force evaluation per internal step (about 10 % more time per step in the thesis-like sea); false: both are reported as 0"),
         Param::EnergyAudit,
     ));
     for (v, s) in params {
