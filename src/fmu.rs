@@ -1338,6 +1338,9 @@ impl FmuModel for EfhcModel {
     }
 
     fn exit_initialization_mode(&mut self, log: &mut Logger) -> Result<(), String> {
+        // the limits fmi2DoStep applies, here already: an absurd initial input is named, instead of the
+        // outputs (e.g. the energies) it overflows
+        check_inputs(&self.inputs)?;
         self.build()?;
         let sim = self.sim.as_ref().expect("built");
         log.info(
