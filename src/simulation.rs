@@ -162,9 +162,12 @@ pub struct Monitors {
     /// potential, whose change is the winch's work), J.
     #[serde(default)]
     pub mechanical0_j: f64,
-    /// Stop damping power and real-winch power at the last accepted step (W), and the ideal lines' lengths (m).
+    /// Stop damping power and real-winch power at the last accepted step, W.
     #[serde(default)]
-    last_stop_winch: Option<(f64, f64, Vec<f64>)>,
+    last_stop_winch: Option<(f64, f64)>,
+    /// Length of each constant-tension line at the last accepted step, m.
+    #[serde(default)]
+    last_line_lengths: Vec<f64>,
 }
 
 /// Everything that evolves, apart from the integrator state (kept separately so it can be borrowed).
@@ -309,7 +312,7 @@ impl Plant {
             let s = v[w.dof];
             -(self.ws.winch.motor.force_n + w.settings.drum_friction_nspm * s) * s
         });
-        let lengths: Vec<f64> = self.ws.line_length.clone();
+        let lengths = &self.ws.line_length;
         let ideal = |li: usize| self.mech.real_winch.as_ref().is_none_or(|w| w.line != li);
         let m = &mut self.monitors;
         if let Some((t0, l0, d0, v0)) = m.last_power {
@@ -317,18 +320,21 @@ impl Plant {
             m.loss_energy_j += 0.5 * dt * (l0 + p_loss);
             m.damping_energy_j += 0.5 * dt * (d0 + p_damp);
             m.vessel_work_j += 0.5 * dt * (v0 + p_vessel);
-            if let Some((s0, w0, len0)) = &m.last_stop_winch {
+            if let Some((s0, w0)) = m.last_stop_winch {
                 m.stop_energy_j += 0.5 * dt * (s0 + p_stop);
                 m.winch_work_j += 0.5 * dt * (w0 + p_winch);
                 for (li, line) in self.mech.lines.iter().enumerate() {
-                    if ideal(li) && li < len0.len() {
-                        m.winch_work_j -= line.tension_n * (lengths[li] - len0[li]);
+                    if ideal(li) && li < m.last_line_lengths.len() {
+                        m.winch_work_j -= line.tension_n * (lengths[li] - m.last_line_lengths[li]);
                     }
                 }
             }
         }
         m.last_power = Some((t, p_loss, p_damp, p_vessel));
-        m.last_stop_winch = Some((p_stop, p_winch, lengths));
+        m.last_stop_winch = Some((p_stop, p_winch));
+        // in place: no allocation per internal step
+        m.last_line_lengths.clear();
+        m.last_line_lengths.extend_from_slice(lengths);
     }
 
     fn tip_at(&self, frame: &VesselFrame) -> (Vector3<f64>, Vector3<f64>) {
