@@ -224,8 +224,8 @@ fn constant_and_instantaneous_losses_agree_in_the_design_sea() {
 /// Issue 3 item 3: over a 1-hour irregular sea, the work the vessel does on the mechanism (from the vessel load,
 /// `-(F . v_o + M . omega)`, plus the work at the communication points where the master's new input replaces
 /// the extrapolated vessel motion) equals the change of mechanical energy plus what the wires' damping and the
-/// losses dissipated. Measured residual, as a share of the dissipation: 0.085 % (full) and 0.052 % (reduced)
-/// at 10 ms internal steps, 0.037 % and 0.020 % at 5 ms, 0.50 % and 0.30 % at the default 50 ms (the rest
+/// losses dissipated. Measured residual, as a share of the dissipation: 0.069 % (full) and 0.035 % (reduced)
+/// at 10 ms internal steps, 0.028 % and 0.012 % at 5 ms, 0.42 % and 0.21 % at the default 50 ms (the rest
 /// shrinks with the step). Without the communication-point work (-0.42 MJ of 92 MJ) the residual stayed at
 /// about 0.45 % whatever the step. Asserted: within 0.2 % at 10 ms (the issue asks for 0.5 %).
 #[test]
