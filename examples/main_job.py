@@ -99,8 +99,8 @@ def table(rows: list[dict]) -> str:
     """Markdown table like the thesis's Tables 5.1/5.2, with the thesis's row under each case."""
     head = (
         "| vessel | case | heave SDA [m] | roll SDA [deg] | pitch SDA [deg] | crane tip SDA [m] | payload SDA [m] "
-        "| performance [%] | lever SDA [deg] | EF tension mean / std [kN] | EF slack (window) | hoist mean / std [kN] | CTW [kN] | CTW power mean / peak [MW] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "| performance [%] | lever SDA [deg] | lever stop contacts (window) | EF tension mean / std [kN] | EF slack (window) | hoist mean / std [kN] | CTW [kN] | CTW power mean / peak [MW] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
     for r in rows:
@@ -113,7 +113,7 @@ def table(rows: list[dict]) -> str:
         lines.append(
             f"| {r['vessel']} | {r['label']} | {fmt(m['heave_sda_m'])} | {fmt(m['roll_sda_deg'])} | {fmt(m['pitch_sda_deg'])} "
             f"| {fmt(m['crane_tip_sda_m'])} | {fmt(m['payload_sda_m'])} | {int(round(100 * m['performance']))} | {fmt(m['lever_sda_deg'], 1)} "
-            f"| {ef} "
+            f"| {m.get('lever_stop_contacts_window', '-')} | {ef} "
             f"| {m['hoist_tension_mean_kn']:.0f} / {m['hoist_tension_std_kn']:.0f} | {m['ctw_tension_mean_kn']:.0f} | {m['ctw_power_mean_abs_mw']:.2f} / {m['ctw_power_peak_mw']:.2f} |"
         )
         th = THESIS_ROWS.get(r["id"])
@@ -122,7 +122,7 @@ def table(rows: list[dict]) -> str:
             th_hoist = "1183 / 13 (T9)" if r["id"] == "r6_stbd" else "-"
             th_power = "0.3 / 2.1 (T10)" if r["id"] == "tuned_cl" else "-"
             lines.append(
-                f"| thesis | {src} | {fmt(h)} | {fmt(ro)} | {fmt(p)} | {fmt(tip)} | {fmt(pay)} | {fmt(None if perf is None else 100 * perf, 0)} | - | - | - | {th_hoist} | - | {th_power} |"
+                f"| thesis | {src} | {fmt(h)} | {fmt(ro)} | {fmt(p)} | {fmt(tip)} | {fmt(pay)} | {fmt(None if perf is None else 100 * perf, 0)} | - | - | - | - | {th_hoist} | - | {th_power} |"
             )
     return head + "\n".join(lines) + "\n"
 

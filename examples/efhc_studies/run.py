@@ -43,7 +43,7 @@ CORE_OUTPUTS = [
     "stats.crane_tip_sda",
     "stats.performance",
 ]
-OPTIONAL_OUTPUTS = ["losses.force"]
+OPTIONAL_OUTPUTS = ["losses.force", "lever.stop_count"]
 
 #: The thesis's T1 vessel (Table 5.1): SDA targets for the scaled-spectra mode.
 T1_TARGETS = {
@@ -229,6 +229,9 @@ def metrics(case: dict, res: np.ndarray, syn: Synthesis) -> dict:
     }
     if "losses.force" in res.dtype.names:
         m["losses_force_mean_kn"] = float(np.abs(res["losses.force"][w]).mean() / 1e3)
+    if "lever.stop_count" in res.dtype.names:
+        stops = res["lever.stop_count"]
+        m["lever_stop_contacts_window"] = int(stops[-1] - stops[w][0])
     for k, g in syn.gains.items():
         if g != 1.0:
             m[f"gain_{k}"] = float(g)
