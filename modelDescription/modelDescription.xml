@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="efhc" guid="{a2b42b8f-96fc-516f-73b0-a4693baaa208}" description="Earth-fixed heave compensator: crane hoist reeving, lever transmission, earth-fixed wire and constant-tension winch (Ouwehand 2020)" version="0.1.0" license="MIT" generationTool="efhc-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="efhc" guid="{3a62bec0-118e-6c7b-1bcd-e0825823c2c0}" description="Earth-fixed heave compensator: crane hoist reeving, lever transmission, earth-fixed wire and constant-tension winch (Ouwehand 2020)" version="0.1.0" license="MIT" generationTool="efhc-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="efhc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -346,136 +346,144 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- Index 70 -->
+    <ScalarVariable name="lever.stop_angle_min" valueReference="135" description="lower rotation limit in use, from the design angle: lever.angle_min, or the rig&apos;s geometric limit when that is 0" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- Index 71 -->
+    <ScalarVariable name="lever.stop_angle_max" valueReference="136" description="upper rotation limit in use, from the design angle: lever.angle_max, or the rig&apos;s geometric limit when that is 0" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- Index 72 -->
     <ScalarVariable name="lever.L_A" valueReference="200" description="hinge to the earth-fixed wire attachment; L_B/L_A is the transmission ratio" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.0"/>
     </ScalarVariable>
-    <!-- Index 71 -->
+    <!-- Index 73 -->
     <ScalarVariable name="lever.L_B" valueReference="201" description="hinge to the hoist dead end" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="12.0"/>
     </ScalarVariable>
-    <!-- Index 72 -->
+    <!-- Index 74 -->
     <ScalarVariable name="lever.L_C" valueReference="202" description="hinge to the constant-tension winch attachment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="15.0"/>
     </ScalarVariable>
-    <!-- Index 73 -->
+    <!-- Index 75 -->
     <ScalarVariable name="lever.mass" valueReference="203" description="lever mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="50000.0"/>
     </ScalarVariable>
-    <!-- Index 74 -->
+    <!-- Index 76 -->
     <ScalarVariable name="lever.inertia" valueReference="204" description="lever moment of inertia about the hinge" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="3750000.0"/>
     </ScalarVariable>
-    <!-- Index 75 -->
+    <!-- Index 77 -->
     <ScalarVariable name="payload.mass" valueReference="205" description="crane block, rigging and RNA" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="720000.0"/>
     </ScalarVariable>
-    <!-- Index 76 -->
+    <!-- Index 78 -->
     <ScalarVariable name="ef_wire.EA" valueReference="206" description="earth-fixed wire axial stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="724000000.0"/>
     </ScalarVariable>
-    <!-- Index 77 -->
+    <!-- Index 79 -->
     <ScalarVariable name="hoist_wire.EA" valueReference="207" description="hoist wire axial stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="276000000.0"/>
     </ScalarVariable>
-    <!-- Index 78 -->
+    <!-- Index 80 -->
     <ScalarVariable name="ef_wire.pretension" valueReference="208" description="static earth-fixed wire tension the CTW force is solved for (ctw.tension_mode 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="1749000.0"/>
     </ScalarVariable>
-    <!-- Index 79 -->
+    <!-- Index 81 -->
     <ScalarVariable name="ef_wire.fairlead.y" valueReference="209" description="lateral offset of the earth-fixed wire&apos;s deck sheave (thesis -22.1 ... 22.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 80 -->
+    <!-- Index 82 -->
     <ScalarVariable name="water_depth" valueReference="210" description="water depth below the mean water level" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="60.0"/>
     </ScalarVariable>
-    <!-- Index 81 -->
+    <!-- Index 83 -->
     <ScalarVariable name="wire.damping" valueReference="211" description="stiffness-proportional wire damping factor" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- Index 82 -->
+    <!-- Index 84 -->
     <ScalarVariable name="ctw.tension_setting" valueReference="212" description="CTW force: solved by the statics when ctw.tension_mode is 0 (read ctw.tension after initialisation), the user&apos;s value when 1; tunable between steps" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="932884.8642"/>
     </ScalarVariable>
-    <!-- Index 83 -->
+    <!-- Index 85 -->
     <ScalarVariable name="stats.start_time" valueReference="213" description="statistics ignore earlier samples" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 84 -->
+    <!-- Index 86 -->
     <ScalarVariable name="solver.max_step" valueReference="214" description="longest internal integration step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <!-- Index 85 -->
+    <!-- Index 87 -->
     <ScalarVariable name="solver.rho_inf" valueReference="215" description="generalised-alpha spectral radius at infinity (1: no numerical damping)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.8"/>
     </ScalarVariable>
-    <!-- Index 86 -->
+    <!-- Index 88 -->
     <ScalarVariable name="losses.factor" valueReference="216" description="multiplier on every wire-sheave loss (the thesis&apos;s loss study varies it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- Index 87 -->
+    <!-- Index 89 -->
     <ScalarVariable name="losses.c0" valueReference="217" description="Feyrer bending-loss constant c0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/mm2" start="3.06"/>
     </ScalarVariable>
-    <!-- Index 88 -->
+    <!-- Index 90 -->
     <ScalarVariable name="losses.c1" valueReference="218" description="Feyrer bending-loss tension factor c1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.259"/>
     </ScalarVariable>
-    <!-- Index 89 -->
+    <!-- Index 91 -->
     <ScalarVariable name="losses.mu_bearing" valueReference="219" description="sheave bearing friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0024"/>
     </ScalarVariable>
-    <!-- Index 90 -->
+    <!-- Index 92 -->
     <ScalarVariable name="losses.q_seal" valueReference="220" description="sheave seal friction per unit length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/mm" start="0.01"/>
     </ScalarVariable>
-    <!-- Index 91 -->
+    <!-- Index 93 -->
     <ScalarVariable name="losses.beta" valueReference="221" description="slope of the smoothed sign tanh(beta v / 2) of the losses" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/m" start="70.0"/>
     </ScalarVariable>
-    <!-- Index 92 -->
+    <!-- Index 94 -->
     <ScalarVariable name="ctw.drum_radius" valueReference="222" description="real winch: drum radius (the line&apos;s running radius)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.9"/>
     </ScalarVariable>
-    <!-- Index 93 -->
+    <!-- Index 95 -->
     <ScalarVariable name="ctw.drum_inertia" valueReference="223" description="real winch: drum, gearbox and motors&apos; inertia reflected to the drum" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="12000.0"/>
     </ScalarVariable>
-    <!-- Index 94 -->
+    <!-- Index 96 -->
     <ScalarVariable name="ctw.line_EA" valueReference="224" description="real winch: axial stiffness of the line from drum to lever" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="276000000.0"/>
     </ScalarVariable>
-    <!-- Index 95 -->
+    <!-- Index 97 -->
     <ScalarVariable name="ctw.kp" valueReference="225" description="real winch: proportional gain of the tension controller" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="3.0"/>
     </ScalarVariable>
-    <!-- Index 96 -->
+    <!-- Index 98 -->
     <ScalarVariable name="ctw.ki" valueReference="226" description="real winch: integral gain of the tension controller" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="5.0"/>
     </ScalarVariable>
-    <!-- Index 97 -->
+    <!-- Index 99 -->
     <ScalarVariable name="ctw.max_force" valueReference="227" description="real winch: largest motor force at the drum (torque limit / radius)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="981000.0"/>
     </ScalarVariable>
-    <!-- Index 98 -->
+    <!-- Index 100 -->
     <ScalarVariable name="ctw.max_speed" valueReference="228" description="real winch: largest line speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="3.0"/>
     </ScalarVariable>
-    <!-- Index 99 -->
+    <!-- Index 101 -->
     <ScalarVariable name="ctw.max_power" valueReference="229" description="real winch: largest drive power, motoring or regenerating" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" start="2500000.0"/>
     </ScalarVariable>
-    <!-- Index 100 -->
+    <!-- Index 102 -->
     <ScalarVariable name="ctw.efficiency" valueReference="230" description="real winch: efficiency of motor, converter and gearbox" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.9"/>
     </ScalarVariable>
-    <!-- Index 101 -->
-    <ScalarVariable name="lever.angle_min" valueReference="231" description="lower rotation limit (lever points up) from the design angle, negative: beyond it a stiff stop acts (default: where the hoist&apos;s dead-end span lies along the lever)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.2914567944778671"/>
+    <!-- Index 103 -->
+    <ScalarVariable name="lever.angle_min" valueReference="231" description="lower rotation limit (lever points up) from the design angle, negative: beyond it a stiff stop acts; 0 (default): the rig&apos;s geometric limit for the lever as set, the nearest angle at which a span from a lever point to a deck point would lie along the lever (default rig: the hoist&apos;s dead end, -atan(3.6 m / L_B))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 102 -->
-    <ScalarVariable name="lever.angle_max" valueReference="232" description="upper rotation limit (lever points down) from the design angle, positive: beyond it a stiff stop acts (default: where the CTW line lies along the lever)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.3217505543966422"/>
+    <!-- Index 104 -->
+    <ScalarVariable name="lever.angle_max" valueReference="232" description="upper rotation limit (lever points down) from the design angle, positive: beyond it a stiff stop acts; 0 (default): the rig&apos;s geometric limit as for lever.angle_min (default rig: the CTW line, atan(5 m / L_C))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -522,6 +530,8 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -566,6 +576,8 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

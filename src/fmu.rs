@@ -88,6 +88,8 @@ enum Output {
     EnergyWinch,
     EnergyResidual,
     EnergyStopDamping,
+    LeverStopAngleMin,
+    LeverStopAngleMax,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -362,8 +364,9 @@ impl Params {
             losses_beta: losses.beta_s_per_m,
             winch: WinchSettings::default(),
             frame: 0,
-            lever_angle_min: lever.map(|l| l.angle_min_rad).unwrap_or(0.0),
-            lever_angle_max: lever.map(|l| l.angle_max_rad).unwrap_or(0.0),
+            // 0: from the rig's geometry (for the lever's attachments as set, see `Mechanism::lever_limits`)
+            lever_angle_min: lever.and_then(|l| l.angle_min_rad).unwrap_or(0.0),
+            lever_angle_max: lever.and_then(|l| l.angle_max_rad).unwrap_or(0.0),
             energy_audit: false,
         };
         // the default CTW tension is the statics' answer for the default parameters
@@ -408,20 +411,20 @@ impl Params {
             }
             l.mass = self.lever_mass;
             l.inertia = self.lever_inertia;
-            if !(self.lever_angle_min.is_finite() && self.lever_angle_min < 0.0) {
+            if !(self.lever_angle_min.is_finite() && self.lever_angle_min <= 0.0) {
                 return Err(format!(
-                    "lever.angle_min = {} is not allowed: it must be negative (the stops must bracket the design angle, 0)",
+                    "lever.angle_min = {} is not allowed: it must be negative (the stops must bracket the design angle, 0), or 0 for the rig's geometric limit",
                     self.lever_angle_min
                 ));
             }
-            if !(self.lever_angle_max.is_finite() && self.lever_angle_max > 0.0) {
+            if !(self.lever_angle_max.is_finite() && self.lever_angle_max >= 0.0) {
                 return Err(format!(
-                    "lever.angle_max = {} is not allowed: it must be positive (the stops must bracket the design angle, 0)",
+                    "lever.angle_max = {} is not allowed: it must be positive (the stops must bracket the design angle, 0), or 0 for the rig's geometric limit",
                     self.lever_angle_max
                 ));
             }
-            l.angle_min_rad = self.lever_angle_min;
-            l.angle_max_rad = self.lever_angle_max;
+            l.angle_min_rad = (self.lever_angle_min != 0.0).then_some(self.lever_angle_min);
+            l.angle_max_rad = (self.lever_angle_max != 0.0).then_some(self.lever_angle_max);
         }
         if let Some(p) = r.payload.as_mut() {
             check("payload.mass", self.payload_mass, true)?;
@@ -678,6 +681,18 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
             "J",
             "energy dissipated by the lever stops' damping since initialisation",
         ),
+        (
+            "lever.stop_angle_min",
+            Output::LeverStopAngleMin,
+            "rad",
+            "lower rotation limit in use, from the design angle: lever.angle_min, or the rig's geometric limit when that is 0",
+        ),
+        (
+            "lever.stop_angle_max",
+            Output::LeverStopAngleMax,
+            "rad",
+            "upper rotation limit in use, from the design angle: lever.angle_max, or the rig's geometric limit when that is 0",
+        ),
     ];
     for (vr, (name, o, unit, desc)) in (100u32..).zip(outs) {
         vars.push(real(name, vr, C::Output, V::Continuous, unit, desc));
@@ -816,11 +831,11 @@ fn table(rig: &Rig) -> (Vec<Variable>, Vec<Slot>) {
     }
     if rig.lever.is_some() {
         params.push((
-            fixed("lever.angle_min", 231, p.lever_angle_min, "rad", "lower rotation limit (lever points up) from the design angle, negative: beyond it a stiff stop acts (default: where the hoist's dead-end span lies along the lever)"),
+            fixed("lever.angle_min", 231, p.lever_angle_min, "rad", "lower rotation limit (lever points up) from the design angle, negative: beyond it a stiff stop acts; 0 (default): the rig's geometric limit for the lever as set, the nearest angle at which a span from a lever point to a deck point would lie along the lever (default rig: the hoist's dead end, -atan(3.6 m / L_B))"),
             Param::LeverAngleMin,
         ));
         params.push((
-            fixed("lever.angle_max", 232, p.lever_angle_max, "rad", "upper rotation limit (lever points down) from the design angle, positive: beyond it a stiff stop acts (default: where the CTW line lies along the lever)"),
+            fixed("lever.angle_max", 232, p.lever_angle_max, "rad", "upper rotation limit (lever points down) from the design angle, positive: beyond it a stiff stop acts; 0 (default): the rig's geometric limit as for lever.angle_min (default rig: the CTW line, atan(5 m / L_C))"),
             Param::LeverAngleMax,
         ));
     }
@@ -1050,6 +1065,8 @@ impl EfhcModel {
             Output::EnergyWinch => b.energy_winch_j,
             Output::EnergyResidual => b.energy_residual_j,
             Output::EnergyStopDamping => b.energy_stop_damping_j,
+            Output::LeverStopAngleMin => b.lever_stop_angle_min_rad,
+            Output::LeverStopAngleMax => b.lever_stop_angle_max_rad,
         }
     }
 

@@ -434,6 +434,35 @@ impl Energy {
     }
 }
 
+/// The lever's rotation limits from the geometry, relative to the design angle, rad: for every wire segment or
+/// line between a lever point and a vessel-fixed point, the angle at which the lever would point at that deck
+/// point, so that the span would lie along the lever and wrap its end; the nearest such angle on either side
+/// of the design angle, or a right angle where none lies on a side.
+fn geometric_lever_limits(
+    lever: &LeverModel,
+    design_angle: f64,
+    points: &[PointKind],
+    pairs: impl Iterator<Item = (usize, usize)>,
+) -> (f64, f64) {
+    let half_turn = std::f64::consts::FRAC_PI_2;
+    let (mut lo, mut hi) = (-half_turn, half_turn);
+    for (a, b) in pairs {
+        let deck = match (&points[a], &points[b]) {
+            (PointKind::Lever(_), PointKind::Vessel(r)) | (PointKind::Vessel(r), PointKind::Lever(_)) => *r,
+            _ => continue,
+        };
+        let rel = deck - lever.hinge;
+        let mut phi = rel.dot(&lever.normal0).atan2(rel.dot(&lever.dir0)) - design_angle;
+        phi = (phi + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+        if phi < 0.0 {
+            lo = lo.max(phi);
+        } else if phi > 0.0 {
+            hi = hi.min(phi);
+        }
+    }
+    (lo, hi)
+}
+
 impl Mechanism {
     /// Build the mechanism's structure from a rig. The reduced model's equivalent masses are derived here from
     /// the full model (thesis eq. 4.10-4.11), which needs a statics solution at the design pose.
@@ -496,7 +525,7 @@ impl Mechanism {
         let np = rig.points.len();
         let attach = rig.attachment_names();
         let lever_spec = rig.lever.as_ref();
-        let lever = lever_spec.map(|l| {
+        let mut lever = lever_spec.map(|l| {
             let axis = Vector3::from(l.axis);
             let dir0 = Vector3::from(l.direction);
             LeverModel {
@@ -507,8 +536,9 @@ impl Mechanism {
                 mass: l.mass,
                 inertia: l.inertia,
                 cog: l.cog,
-                stop_min: l.angle_min_rad,
-                stop_max: l.angle_max_rad,
+                // set below, once the segments and lines are known
+                stop_min: 0.0,
+                stop_max: 0.0,
                 stop_k: l.stop_stiffness_nm_per_rad,
                 stop_c: l.stop_damping_nms_per_rad,
             }
@@ -733,6 +763,12 @@ impl Mechanism {
         } else {
             None
         };
+        if let (Some(lv), Some(spec)) = (lever.as_mut(), lever_spec) {
+            let pairs = segments.iter().map(|sg| (sg.a, sg.b)).chain(lines.iter().map(|l| (l.attach, l.fairlead)));
+            let (geo_min, geo_max) = geometric_lever_limits(lv, design_angle, &points, pairs);
+            lv.stop_min = spec.angle_min_rad.unwrap_or(geo_min);
+            lv.stop_max = spec.angle_max_rad.unwrap_or(geo_max);
+        }
         let sheave_losses = Mechanism::build_losses(rig, &points, lever.as_ref(), design_angle, &spans, &runs, blocks)?;
         let n_points = points.len();
         Ok(Mechanism {

@@ -219,18 +219,18 @@ pub struct LeverSpec {
     pub inertia: f64,
     /// Distance of the centre of gravity from the hinge along the lever, m.
     pub cog: f64,
-    /// Lower rotation limit (lever points up), relative to `design_angle`, rad; must be negative. Default from
-    /// the default rig's geometry: the hoist dead end at `L_B = 12 m` rises toward sheave 12, 3.6 m above its
-    /// design position; at `-atan(3.6 / 12) = -0.2915 rad` (-16.7 deg) the dead-end span lies along the lever
-    /// (it would clash with the sheave, and the hoist loses its moment arm).
-    #[serde(default = "default_angle_min_rad")]
-    pub angle_min_rad: f64,
-    /// Upper rotation limit (lever points down), relative to `design_angle`, rad; must be positive. Default from
-    /// the default rig's geometry: the CTW line's lever point at `L_C = 15 m` moves down toward its fairlead,
-    /// 5 m below its design position; at `atan(5 / 15) = 0.3218 rad` (18.4 deg) the line lies along the lever
-    /// (the winch loses its moment arm; at 19.5 deg the point would pass the fairlead's height).
-    #[serde(default = "default_angle_max_rad")]
-    pub angle_max_rad: f64,
+    /// Lower rotation limit (lever points up), relative to `design_angle`, rad; must be negative. Absent: from
+    /// the rig's geometry (see `Mechanism::lever_limits`): the nearest angle, below the design angle, at which a
+    /// wire segment or line from a lever point to a deck point would lie along the lever. In the default rig
+    /// that is the hoist's dead end, whose sheave 12 sits 3.6 m above the point at `L_B = 12 m`:
+    /// `-atan(3.6 / 12) = -0.2915 rad` (-16.7 deg); beyond it the span would wrap the lever's end.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_min_rad: Option<f64>,
+    /// Upper rotation limit (lever points down), relative to `design_angle`, rad; must be positive. Absent:
+    /// from the geometry as `angle_min_rad`, above the design angle. In the default rig that is the CTW line,
+    /// whose fairlead sits 5 m below the point at `L_C = 15 m`: `atan(5 / 15) = 0.3218 rad` (18.4 deg).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_max_rad: Option<f64>,
     /// Stiffness of the stops, a rotational penalty spring acting only beyond a limit, N m/rad. Default 1e10:
     /// 2 mrad (0.11 deg) of penetration under 20 MN m, the moment of a 10 MN earth-fixed wire tension (the
     /// order of the 100 mm wire's breaking load) at `L_A = 2 m`, and 10 mrad under the 1e8 N m of a 3 m heave
@@ -244,14 +244,6 @@ pub struct LeverSpec {
     /// (about 26 % of critical on the lever's own inertia).
     #[serde(default = "default_stop_damping")]
     pub stop_damping_nms_per_rad: f64,
-}
-
-fn default_angle_min_rad() -> f64 {
-    -(3.6f64 / 12.0).atan()
-}
-
-fn default_angle_max_rad() -> f64 {
-    (5.0f64 / 15.0).atan()
 }
 
 fn default_stop_stiffness() -> f64 {
@@ -446,19 +438,17 @@ impl Rig {
             positive("lever.mass", l.mass)?;
             positive("lever.inertia", l.inertia)?;
             non_negative("lever.cog", l.cog)?;
-            finite("lever.angle_min_rad", l.angle_min_rad)?;
-            if l.angle_min_rad >= 0.0 {
-                return err(
-                    "lever.angle_min_rad",
-                    format!("must be negative (below the design angle), got {}", l.angle_min_rad),
-                );
+            if let Some(a) = l.angle_min_rad {
+                finite("lever.angle_min_rad", a)?;
+                if a >= 0.0 {
+                    return err("lever.angle_min_rad", format!("must be negative (below the design angle), got {a}"));
+                }
             }
-            finite("lever.angle_max_rad", l.angle_max_rad)?;
-            if l.angle_max_rad <= 0.0 {
-                return err(
-                    "lever.angle_max_rad",
-                    format!("must be positive (above the design angle), got {}", l.angle_max_rad),
-                );
+            if let Some(a) = l.angle_max_rad {
+                finite("lever.angle_max_rad", a)?;
+                if a <= 0.0 {
+                    return err("lever.angle_max_rad", format!("must be positive (above the design angle), got {a}"));
+                }
             }
             positive("lever.stop_stiffness_nm_per_rad", l.stop_stiffness_nm_per_rad)?;
             non_negative("lever.stop_damping_nms_per_rad", l.stop_damping_nms_per_rad)?;
@@ -727,27 +717,11 @@ mod tests {
         for (min, max, field) in [(0.1, 0.3, "lever.angle_min_rad"), (-0.3, 0.0, "lever.angle_max_rad")] {
             let mut rig = Rig::default_rig();
             let l = rig.lever.as_mut().unwrap();
-            (l.angle_min_rad, l.angle_max_rad) = (min, max);
+            (l.angle_min_rad, l.angle_max_rad) = (Some(min), Some(max));
             let e = rig.validate().unwrap_err();
             assert_eq!(e.field, field);
             let bad = if field.ends_with("min_rad") { min } else { max };
             assert!(e.message.contains(&bad.to_string()), "{e}");
         }
-    }
-
-    /// The default stops are where a line to the lever turns radial in the default rig: the dead-end span to
-    /// sheave 12 (lever up) and the CTW line to its fairlead (lever down), from the rig's own offsets.
-    #[test]
-    fn default_stops_follow_the_default_geometry() {
-        let rig = Rig::default_rig();
-        let l = rig.lever.as_ref().unwrap();
-        let offset_z = |id: &str| rig.points.iter().find(|p| p.id == id).unwrap().offset.unwrap()[2];
-        let rel = |id: &str| rig.points.iter().find(|p| p.id == id).unwrap().relative_to.clone().unwrap();
-        assert_eq!(rel("s12"), "lever.B");
-        assert_eq!(rel("ctw_fairlead"), "lever.C");
-        let up = -(offset_z("s12") / l.attachments["B"]).atan();
-        let down = (-offset_z("ctw_fairlead") / l.attachments["C"]).atan();
-        assert!((l.angle_min_rad - up).abs() < 1e-15, "{} vs {up}", l.angle_min_rad);
-        assert!((l.angle_max_rad - down).abs() < 1e-15, "{} vs {down}", l.angle_max_rad);
     }
 }

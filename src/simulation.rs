@@ -428,6 +428,10 @@ pub struct Observation {
     pub energy_wire_damping_j: f64,
     /// Energy dissipated by the lever stops' damping since initialisation, J.
     pub energy_stop_damping_j: f64,
+    /// The lever's rotation limits in use, from the design angle, rad (0 without a lever).
+    pub lever_stop_angle_min_rad: f64,
+    /// See `lever_stop_angle_min_rad`, rad.
+    pub lever_stop_angle_max_rad: f64,
     /// Work the winch did on the mechanism since initialisation (positive delivered, negative absorbed), J.
     pub energy_winch_j: f64,
     /// `vessel work + winch work - mechanical change - wire damping - losses - stop damping` (0 without the
@@ -726,6 +730,7 @@ impl Simulation {
         o.energy_mechanical_j = en.total_j() - en.lines_j - m.mechanical0_j;
         o.energy_wire_damping_j = m.damping_energy_j;
         o.energy_stop_damping_j = m.stop_energy_j;
+        (o.lever_stop_angle_min_rad, o.lever_stop_angle_max_rad) = mech.lever_limits().unwrap_or((0.0, 0.0));
         o.energy_winch_j = m.winch_work_j;
         if self.plant.energy_audit {
             o.energy_vessel_work_j = m.vessel_work_j;

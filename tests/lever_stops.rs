@@ -2,6 +2,7 @@
 //! lever can follow drives it onto both stops; the angle stays within the limits plus a small penetration,
 //! the contacts are counted and the energy balance still closes; the thesis-like sea never touches them.
 
+use efhc::mechanism::{Mechanism, ModelOptions};
 use efhc::rig::Rig;
 use efhc::sea::{HeadSeaVessel, Jonswap};
 use efhc::simulation::{Simulation, SimulationConfig};
@@ -58,11 +59,9 @@ fn run(cfg: &SimulationConfig, motion: impl Fn(f64) -> VesselMotion, duration: f
 /// 8 Hz) is integrated stably; the angle stays within the limits plus 12 mrad and the contacts are counted.
 #[test]
 fn a_large_slow_heave_drives_the_lever_onto_both_stops() {
-    let rig = Rig::default_rig();
-    let lever = rig.lever.as_ref().unwrap();
-    let (lo, hi) = (lever.angle_min_rad, lever.angle_max_rad);
     let r = run(&SimulationConfig::default(), |t| heave(3.0, 20.0, t), 40.0);
     let mut sim = r.sim;
+    let (lo, hi) = sim.plant.mech.lever_limits().unwrap();
     let o = sim.observe();
     println!(
         "lever {:.4} .. {:.4} rad (limits {lo:.4} .. {hi:.4}), {} stop contacts, {} flagged steps, peak stop moment {:.3e} N m, EF peak {:.3e} N",
@@ -113,17 +112,39 @@ fn a_thesis_like_sea_never_touches_the_stops() {
     let r = run(&SimulationConfig::default(), |t| vessel.motion(t), 3600.0);
     let mut sim = r.sim;
     let o = sim.observe();
-    let rig = Rig::default_rig();
-    let lever = rig.lever.as_ref().unwrap();
+    let (lo, hi) = sim.plant.mech.lever_limits().unwrap();
     println!(
-        "lever {:.4} .. {:.4} rad in 1 h (limits {:.4} .. {:.4}), stop contacts {}, hoist slack {}",
-        r.min_angle, r.max_angle, lever.angle_min_rad, lever.angle_max_rad, o.lever_stop_count, o.hoist_slack_count
+        "lever {:.4} .. {:.4} rad in 1 h (limits {lo:.4} .. {hi:.4}), stop contacts {}, hoist slack {}",
+        r.min_angle, r.max_angle, o.lever_stop_count, o.hoist_slack_count
     );
     assert_eq!(o.lever_stop_count, 0);
     assert_eq!(r.flagged_steps, 0);
     assert_eq!(r.max_stop_moment_nm, 0.0);
     assert_eq!(o.hoist_slack_count, 0);
-    assert!(r.min_angle > lever.angle_min_rad && r.max_angle < lever.angle_max_rad);
+    assert!(r.min_angle > lo && r.max_angle < hi);
+}
+
+/// Without limits in the rig, the stops are where a span from a lever point to a deck point would lie along the
+/// lever: in the default rig the dead end to sheave 12 (3.6 m above the point at `L_B`, lever up) and the CTW
+/// line to its fairlead (5 m below the point at `L_C`, lever down), taken from the rig's own offsets; a longer
+/// or shorter `L_B` moves the dead end's limit with sheave 12; limits given in the rig are used as given.
+#[test]
+fn default_stops_follow_the_rig_geometry() {
+    let limits = |rig: &Rig| Mechanism::build(rig, &ModelOptions::default()).unwrap().lever_limits().unwrap();
+    let offset_z = |rig: &Rig, id: &str| rig.points.iter().find(|p| p.id == id).unwrap().offset.unwrap()[2];
+    let mut rig = Rig::default_rig();
+    for l_b in [12.0, 8.5] {
+        rig.lever.as_mut().unwrap().attachments.insert("B".into(), l_b);
+        let l_c = rig.lever.as_ref().unwrap().attachments["C"];
+        let (lo, hi) = limits(&rig);
+        let up = -(offset_z(&rig, "s12") / l_b).atan();
+        let down = (-offset_z(&rig, "ctw_fairlead") / l_c).atan();
+        println!("L_B {l_b} m: stops {lo:.4} .. {hi:.4} rad");
+        assert!((lo - up).abs() < 1e-12 && (hi - down).abs() < 1e-12, "{lo} vs {up}, {hi} vs {down}");
+    }
+    let l = rig.lever.as_mut().unwrap();
+    (l.angle_min_rad, l.angle_max_rad) = (Some(-0.1), Some(0.2));
+    assert_eq!(limits(&rig), (-0.1, 0.2));
 }
 
 /// The hoist goes slack when the vessel (the lever locked: a conventional crane) drops faster than gravity

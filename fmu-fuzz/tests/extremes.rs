@@ -230,7 +230,7 @@ fn lever_reaching_a_stop_is_flagged() {
     let flag = desc.by_name("lever.at_stop").expect("Boolean output lever.at_stop").value_reference;
     let count = desc.by_name("lever.stop_count").expect("Integer output lever.stop_count").value_reference;
     let moment = desc.real_vr("lever.stop_moment");
-    let limits = [desc.real_vr("lever.angle_min"), desc.real_vr("lever.angle_max")];
+    let limits = [desc.real_vr("lever.stop_angle_min"), desc.real_vr("lever.stop_angle_max")];
     let angle = desc.real_vr("lever.angle");
     let outs = desc.vrs(VarType::Real, Causality::Output);
     let m = |t: f64| regular_heave(12.0, 30.0, t);
@@ -270,12 +270,13 @@ fn lever_reaching_a_stop_is_flagged() {
     assert!(lo > lim[0] - 0.05 && hi < lim[1] + 0.05, "lever {lo} .. {hi} far beyond the stops {lim:?}");
 }
 
-/// `lever.angle_min` / `lever.angle_max` that do not bracket the design angle are refused, naming the value.
+/// `lever.angle_min` / `lever.angle_max` that do not bracket the design angle are refused, naming the value
+/// (0, their default, means the rig's geometric limit).
 #[test]
 fn lever_limits_must_bracket_zero() {
     use efhc::fmi2::dynlib::Fmi2Slave;
     let (lib, desc) = common::load();
-    for (name, bad) in [("lever.angle_min", 0.1), ("lever.angle_max", -0.2), ("lever.angle_max", 0.0)] {
+    for (name, bad) in [("lever.angle_min", 0.1), ("lever.angle_max", -0.2), ("lever.angle_max", f64::INFINITY)] {
         let slave = Fmi2Slave::instantiate(&lib, "limits", &desc.guid, None, true, false).unwrap();
         assert_eq!(slave.setup_experiment(None, 0.0, None), fmi2OK);
         assert_eq!(slave.set_real(&[desc.real_vr(name)], &[bad]), fmi2Error, "{name} = {bad}");

@@ -179,3 +179,28 @@ def test_losses_leave_a_friction_dead_band_in_slow_heave(fmu_path):
         ratios.append(np.std(res["payload.position.z"][last]) / np.std(res["crane_tip.position.z"][last]))
         assert np.max(np.abs(res["losses.force"][last])) > 0.0
     assert 0.02 < ratios[0] < ratios[1] < ratios[2] < 1.0, ratios
+
+
+def test_lever_stops_follow_the_lever_geometry(fmu_path):
+    """With lever.angle_min/max at 0 the stops are where a span from a lever point to a deck point would lie along
+    the lever: the hoist's dead end to sheave 12 (lever up), whose offset above the point at L_B is rig data, and
+    the CTW line (lever down); a shorter L_B steepens the first. Explicit limits are used as given."""
+    import json
+    import math
+    from pathlib import Path
+
+    rig = json.loads((Path(__file__).resolve().parents[2] / "rigs" / "stage3.json").read_text())
+    s12 = next(p for p in rig["points"] if p["id"] == "s12")
+    fairlead = next(p for p in rig["points"] if p["id"] == "ctw_fairlead")
+    l_c = rig["lever"]["attachments"]["C"]
+
+    def limits(start):
+        res = simulate_fmu(str(fmu_path), stop_time=0.1, output_interval=0.1, start_values=start,
+                           output=["lever.stop_angle_min", "lever.stop_angle_max"])
+        return res["lever.stop_angle_min"][-1], res["lever.stop_angle_max"][-1]
+
+    for l_b in (12.0, 8.5):
+        lo, hi = limits({"lever.L_B": l_b})
+        assert lo == pytest.approx(-math.atan(s12["offset"][2] / l_b), abs=1e-12)
+        assert hi == pytest.approx(math.atan(-fairlead["offset"][2] / l_c), abs=1e-12)
+    assert limits({"lever.angle_min": -0.1, "lever.angle_max": 0.2}) == pytest.approx((-0.1, 0.2), abs=1e-15)
