@@ -11,6 +11,7 @@ Each builder returns cases (dicts for `run.run_case`) with "study", "x" (the val
 | loss_factor   | losses.factor 0 ... 2                                          | 5.3.3, Fig. 5.24, T7 |
 | ctw_tension   | ctw.tension_mode 1, ctw.tension_setting 736 ... 932 kN         | 5.2.2, Fig. 5.2, T8 |
 | sea_state     | Tz 5.5 ... 9.5 s at head seas, heading 135 ... 225 deg at Tz 7.5 | App. E, Fig. E.6, E.12 |
+| loss_beta     | losses.beta 35, 70, 140, 280 s/m (the loss sign's smoothing)   | 4.4 (convergence)  |
 
 The vessel is the T1-matched one ("scaled": heave, roll and pitch SDAs of Table 5.1 at the thesis's sea state)
 except for sea_state, where matching the SDAs in every case would remove what the study looks at: it uses
@@ -31,6 +32,7 @@ STUDIES = {
     "loss_factor": ("Figure 5.24", "loss factor (losses.factor) [-]", "wire-sheave loss multiplier (T7)"),
     "ctw_tension": ("Figure 5.2", "CTW tension setting [kN]", "CTW tension 736-932 kN, slack counts (T8)"),
     "sea_state": ("Figures E.6 and E.12", "Tz [s] / wave heading [deg]", "Tz and wave heading (Appendix E)"),
+    "loss_beta": ("section 4.4", "loss smoothing slope beta [s/m]", "convergence in the loss sign's smoothing slope"),
 }
 
 
@@ -124,6 +126,11 @@ def _variants(name: str, d: dict):
                 "ctw.tension_mode": 1,
                 "ctw.tension_setting": float(tension),
             }, {}
+    elif name == "loss_beta":
+        _need(d, "losses.beta")
+        on = {"losses.enabled": True} if "losses.enabled" in d else {}
+        for beta in [35.0, 70.0, 140.0, 280.0]:
+            yield beta, f"beta {beta:g} s/m", {**on, "losses.beta": beta}, {}
     elif name == "sea_state":
         for tz in [5.5, 6.5, 7.5, 8.5, 9.5]:
             yield tz, f"Tz {tz:g} s", {}, {"tz": tz, "heading_deg": 180.0}
