@@ -411,20 +411,19 @@ impl Params {
             }
             l.mass = self.lever_mass;
             l.inertia = self.lever_inertia;
-            if !(self.lever_angle_min.is_finite() && self.lever_angle_min <= 0.0) {
-                return Err(format!(
-                    "lever.angle_min = {} is not allowed: it must be negative (the stops must bracket the design angle, 0), or 0 for the rig's geometric limit",
-                    self.lever_angle_min
-                ));
-            }
-            if !(self.lever_angle_max.is_finite() && self.lever_angle_max >= 0.0) {
-                return Err(format!(
-                    "lever.angle_max = {} is not allowed: it must be positive (the stops must bracket the design angle, 0), or 0 for the rig's geometric limit",
-                    self.lever_angle_max
-                ));
-            }
-            l.angle_min_rad = (self.lever_angle_min != 0.0).then_some(self.lever_angle_min);
-            l.angle_max_rad = (self.lever_angle_max != 0.0).then_some(self.lever_angle_max);
+            // a limit on its side of the design angle (`side` -1 below, +1 above), or 0 for the rig's geometry
+            let limit = |name: &str, value: f64, side: f64| {
+                if value.is_finite() && value * side >= 0.0 {
+                    Ok((value != 0.0).then_some(value))
+                } else {
+                    Err(format!(
+                        "{name} = {value} is not allowed: it must be {} (the stops must bracket the design angle, 0), or 0 for the rig's geometric limit",
+                        if side < 0.0 { "negative" } else { "positive" }
+                    ))
+                }
+            };
+            l.angle_min_rad = limit("lever.angle_min", self.lever_angle_min, -1.0)?;
+            l.angle_max_rad = limit("lever.angle_max", self.lever_angle_max, 1.0)?;
         }
         if let Some(p) = r.payload.as_mut() {
             check("payload.mass", self.payload_mass, true)?;

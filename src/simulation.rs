@@ -225,30 +225,22 @@ impl SecondOrderSystem for Plant {
     fn accepted(&mut self, t: f64, q: &[f64], v: &[f64]) {
         self.update_winch_controller(t, v);
         self.account_energy(t, q, v);
-        // slack from the last (converged) force evaluation inside the step
-        if let Some(r) = self.ef_spans.clone() {
-            let slack = r.clone().any(|s| self.ws.span_tension[s] <= 0.0);
-            if slack && !self.monitors.ef_slack {
-                self.monitors.ef_slack_events += 1;
-            }
-            self.monitors.ef_slack = slack;
+        // slack and stop contact from the last (converged) force evaluation inside the step
+        let any_slack = |r: &std::ops::Range<usize>| r.clone().any(|s| self.ws.span_tension[s] <= 0.0);
+        let ef_slack = self.ef_spans.as_ref().map(any_slack);
+        let hoist_slack = self.hoist_spans.as_ref().map(any_slack);
+        let m = &mut self.monitors;
+        if let Some(slack) = ef_slack {
+            count_onset(slack, &mut m.ef_slack, &mut m.ef_slack_events);
             if let Some(a) = self.ef_anchor_span {
-                self.monitors.ef_peak_tension_n = self.monitors.ef_peak_tension_n.max(self.ws.span_tension[a]);
+                m.ef_peak_tension_n = m.ef_peak_tension_n.max(self.ws.span_tension[a]);
             }
         }
-        if let Some(r) = self.hoist_spans.clone() {
-            let slack = r.into_iter().any(|s| self.ws.span_tension[s] <= 0.0);
-            if slack && !self.monitors.hoist_slack {
-                self.monitors.hoist_slack_events += 1;
-            }
-            self.monitors.hoist_slack = slack;
+        if let Some(slack) = hoist_slack {
+            count_onset(slack, &mut m.hoist_slack, &mut m.hoist_slack_events);
         }
         if self.mech.lever_dof.is_some() {
-            let at_stop = self.ws.lever_stop.penetration_rad > 0.0;
-            if at_stop && !self.monitors.lever_at_stop {
-                self.monitors.lever_stop_events += 1;
-            }
-            self.monitors.lever_at_stop = at_stop;
+            count_onset(self.ws.lever_stop.penetration_rad > 0.0, &mut m.lever_at_stop, &mut m.lever_stop_events);
         }
         if t >= self.stats_start_time {
             let frame = self.trajectory.frame_at(t);
@@ -265,6 +257,15 @@ impl SecondOrderSystem for Plant {
             }
         }
     }
+}
+
+/// Record a condition of the accepted step (a wire slack, the lever on a stop): `flag` follows it, and each
+/// onset (false -> true) counts one event.
+fn count_onset(now: bool, flag: &mut bool, events: &mut u64) {
+    if now && !*flag {
+        *events += 1;
+    }
+    *flag = now;
 }
 
 impl Plant {
